@@ -1,0 +1,120 @@
+#include "hertzMindlin.H"
+#include "addToRunTimeSelectionTable.H"
+#include "demDictRead.H"
+
+namespace Foam
+{
+namespace dem
+{
+    defineTypeNameAndDebug(hertzMindlin, 0);
+    addToRunTimeSelectionTable(contactLaw, hertzMindlin, dictionary);
+}
+}
+
+Foam::dem::hertzMindlin::hertzMindlin(const dictionary& coeffs)
+:
+    contactLaw(coeffs),
+    etaTRatio_
+    (
+        readScalarInRangeOrDefault(coeffs, "tangentialDampingRatio", 0.5, 0, 1)
+    ),
+    impactVelocity_
+    (
+        readScalarInRangeOrDefault
+        (
+            coeffs, "impactVelocity", 1, 0, unbounded, true
+        )
+    )
+{}
+
+
+Foam::scalar Foam::dem::hertzMindlin::restitution(const scalar eta)
+{
+    // RK4 on (u, v) with u'' = -u^1.5 - eta u^0.25 v until u < 0
+    auto acc = [eta](scalar u, scalar v)
+    {
+        const scalar up = std::max(u, scalar(0));
+        return -up*std::sqrt(up) - eta*std::sqrt(std::sqrt(up))*v;
+    };
+    const scalar h = 2e-4;
+    scalar u = 0, v = 1;
+    for (label step = 0; step < 2000000; ++step)
+    {
+        const scalar k1u = v, k1v = acc(u, v);
+        const scalar k2u = v + 0.5*h*k1v, k2v = acc(u + 0.5*h*k1u, v + 0.5*h*k1v);
+        const scalar k3u = v + 0.5*h*k2v, k3v = acc(u + 0.5*h*k2u, v + 0.5*h*k2v);
+        const scalar k4u = v + h*k3v, k4v = acc(u + h*k3u, v + h*k3v);
+        const scalar un = u + h/6*(k1u + 2*k2u + 2*k3u + k4u);
+        const scalar vn = v + h/6*(k1v + 2*k2v + 2*k3v + k4v);
+        if (un < 0 && step > 0)
+        {
+            // Linear interpolation of v to the zero crossing
+            const scalar s = u/(u - un);
+            return -(v + s*(vn - v));
+        }
+        u = un;
+        v = vn;
+    }
+    return 0;
+}
+
+
+Foam::scalar Foam::dem::hertzMindlin::dampingForRestitution(const scalar e)
+{
+    if (e >= 1)
+    {
+        return 0;
+    }
+    scalar lo = 0, hi = 1;
+    while (restitution(hi) > e)
+    {
+        hi *= 2;
+    }
+    for (label it = 0; it < 60 && hi - lo > 1e-10*hi; ++it)
+    {
+        const scalar mid = 0.5*(lo + hi);
+        (restitution(mid) > e ? lo : hi) = mid;
+    }
+    return 0.5*(lo + hi);
+}
+
+
+void Foam::dem::hertzMindlin::prepare
+(
+    pairCoeffs& c,
+    const dictionary& matA,
+    const dictionary& matB
+) const
+{
+    if (c.Estar <= 0 || c.Gstar <= 0)
+    {
+        const dictionary& d = matA.found("youngsModulus") ? matB : matA;
+        FatalIOErrorInFunction(d)
+            << "hertzMindlin needs positive 'youngsModulus' [Pa] and "
+            << "'poissonsRatio' in every material (missing in " << d.name()
+            << ")" << exit(FatalIOError);
+    }
+    // Pairs often share e: cache the last few solutions
+    static thread_local scalar lastE = -1, lastEta = 0;
+    if (c.e != lastE)
+    {
+        lastE = c.e;
+        lastEta = dampingForRestitution(c.e);
+    }
+    c.damping = lastEta;
+    c.etaTRatio = etaTRatio_;
+}
+
+
+Foam::scalar Foam::dem::hertzMindlin::collisionTime
+(
+    const scalar mEff,
+    const scalar rEff,
+    const pairCoeffs& c
+) const
+{
+    const scalar K = (4.0/3.0)*c.Estar*std::sqrt(rEff);
+    const scalar v = impactVelocity_;
+    const scalar deltaMax = std::pow(1.25*mEff*v*v/K, 0.4);
+    return 2.9432*deltaMax/v;
+}

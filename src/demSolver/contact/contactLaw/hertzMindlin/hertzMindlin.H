@@ -1,0 +1,119 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::dem::hertzMindlin
+
+Description
+    Hertz normal law with Mindlin's tangential stiffness and Tsuji-type
+    damping (Tsuji, Tanaka & Ishida 1992).
+
+    \f[
+        F_n = K \delta^{3/2} + \eta \sqrt{m^* K}\, \delta^{1/4} \dot\delta,
+        \quad K = \frac{4}{3} E^* \sqrt{R^*}, \quad
+        k_t = 8 G^* \sqrt{R^* \delta}
+    \f]
+    E*, G* [Pa] from the materials' youngsModulus and poissonsRatio (see
+    materialTable). With this damping the restitution depends on the
+    dimensionless eta only, whatever the impact velocity and mass; eta is
+    found for each pair's e by integrating
+    \f$ u'' = -u^{3/2} - \eta u^{1/4} u' \f$, u(0) = 0, u'(0) = 1, and
+    solving \f$ -u'(t_{end}) = e \f$ by bisection, so that e is exact
+    (the closed forms in the literature are approximations within a few %).
+    Tangential damping \f$ \eta_t = \f$ tangentialDampingRatio times the
+    normal damping coefficient.
+
+    The time-step collision time is the undamped Hertz contact time at the
+    impact velocity v [m/s]:
+    \f$ t_c = 2.9432\, \delta_{max}/v \f$,
+    \f$ \delta_{max} = (5 m^* v^2/(4K))^{2/5} \f$.
+
+Usage
+    \table
+        Property               | Description                | Required | Default
+        tangentialDampingRatio | eta_t/eta_n, in [0, 1]      | no       | 0.5
+        impactVelocity         | v for the collision time [m/s] | no    | 1
+    \endtable
+    \verbatim
+    contactModel hertzMindlin;
+    hertzMindlinCoeffs { impactVelocity 2; }
+    \endverbatim
+
+SourceFiles
+    hertzMindlin.C
+\*---------------------------------------------------------------------------*/
+#ifndef dem_hertzMindlin_H
+#define dem_hertzMindlin_H
+
+#include "contactLaw.H"
+
+namespace Foam
+{
+namespace dem
+{
+
+class hertzMindlin
+:
+    public contactLaw
+{
+    scalar etaTRatio_;
+    scalar impactVelocity_;
+
+public:
+
+    TypeName("hertzMindlin");
+
+    explicit hertzMindlin(const dictionary& coeffs);
+
+    //- Restitution of the dimensionless Tsuji damping eta
+    static scalar restitution(const scalar eta);
+
+    //- Dimensionless damping giving restitution e
+    static scalar dampingForRestitution(const scalar e);
+
+    void prepare
+    (
+        pairCoeffs& c,
+        const dictionary& matA,
+        const dictionary& matB
+    ) const override;
+
+    normalResult evaluate
+    (
+        const contactGeometry& g,
+        const pairCoeffs& c
+    ) const override
+    {
+        const scalar K = (4.0/3.0)*c.Estar*std::sqrt(g.rEff);
+        const scalar sd = std::sqrt(g.delta);
+        const scalar fe = K*g.delta*sd;
+        const scalar cn = c.damping*std::sqrt(g.mEff*K*sd);
+        return
+        {
+            fe + cn*g.vn,
+            fe,
+            8*c.Gstar*std::sqrt(g.rEff*g.delta),
+            c.etaTRatio*cn
+        };
+    }
+
+    scalar collisionTime
+    (
+        const scalar mEff,
+        const scalar rEff,
+        const pairCoeffs& c
+    ) const override;
+
+    scalar elasticEnergy
+    (
+        const scalar delta,
+        const scalar rEff,
+        const pairCoeffs& c
+    ) const override
+    {
+        return 0.4*(4.0/3.0)*c.Estar*std::sqrt(rEff)*std::pow(delta, 2.5);
+    }
+};
+
+} // End namespace dem
+} // End namespace Foam
+
+#endif

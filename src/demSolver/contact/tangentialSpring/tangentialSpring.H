@@ -1,0 +1,71 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::dem::tangentialSpring
+
+Description
+    Incremental tangential spring with a Coulomb limit, shared by every
+    contact law and by particle-particle and particle-wall contacts.
+
+    The history xi [m] belongs to the contact. Each step it is first
+    rotated into the current tangent plane (projected and rescaled to its
+    old length), then incremented by vt dt:
+    \f[
+        \xi \leftarrow \frac{|\xi|}{|\xi_p|}\xi_p + v_t \Delta t, \quad
+        \xi_p = \xi - (\xi\cdot n) n, \quad
+        F_t = -k_t \xi - \eta_t v_t
+    \f]
+    If \f$ |F_t| > \mu F_n \f$ the force is scaled to the limit and the
+    spring set consistent with it, \f$ \xi = -(F_t + \eta_t v_t)/k_t \f$
+    (sliding).
+
+SourceFiles
+    tangentialSpring.H
+\*---------------------------------------------------------------------------*/
+#ifndef dem_tangentialSpring_H
+#define dem_tangentialSpring_H
+
+#include "contactGeometry.H"
+
+namespace Foam
+{
+namespace dem
+{
+
+struct tangentialSpring
+{
+    //- Tangential force on i [N]; updates the history xi
+    static inline vector force
+    (
+        vector& xi,
+        const contactGeometry& g,
+        const scalar fn,
+        const scalar kt,
+        const scalar etaT,
+        const scalar mu,
+        const scalar dt
+    )
+    {
+        const scalar xiMag2 = magSqr(xi);
+        if (xiMag2 > 0)
+        {
+            const vector xp = xi - (xi & g.n)*g.n;
+            const scalar xpMag2 = magSqr(xp);
+            xi = (xpMag2 > VSMALL) ? xp*std::sqrt(xiMag2/xpMag2) : Zero;
+        }
+        xi += g.vt*dt;
+        vector ft = -kt*xi - etaT*g.vt;
+        const scalar fMax = mu*std::max(fn, scalar(0));
+        const scalar ftMag2 = magSqr(ft);
+        if (ftMag2 > fMax*fMax)
+        {
+            ft *= (ftMag2 > 0 ? fMax/std::sqrt(ftMag2) : 0);
+            xi = (kt > 0) ? -(ft + etaT*g.vt)/kt : vector::zero;
+        }
+        return ft;
+    }
+};
+
+} // End namespace dem
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,221 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::dem::demCloud
+
+Description
+    The DEM engine: particles, materials, contact laws, walls, neighbour
+    search and time integration, independent of any finite-volume mesh.
+
+    Integration is velocity Verlet for translation and rotation (spheres:
+    isotropic inertia):
+    \f[
+        U^{n+1/2} = U^n + \tfrac{\Delta t}{2}(F^n/m + g), \quad
+        x^{n+1} = x^n + \Delta t\, U^{n+1/2}, \quad
+        U^{n+1} = U^{n+1/2} + \tfrac{\Delta t}{2}(F^{n+1}/m + g)
+    \f]
+    and likewise for omega with the torque and I. Contact forces at n+1
+    use the half-step velocities.
+
+    The time step is timeStep, or the smallest collision time divided by
+    collisionTimeRatio. The collision time is taken over every phase pair
+    and phase-wall pair at the smallest diameter of each phase (from its
+    size distribution's minimum, or the particles present). A given
+    timeStep larger than collisionTime/collisionTimeRatio is an error that
+    prints both.
+
+    Tangential histories belong to contacts: pair histories are keyed by
+    the two global ids and carried across neighbour-list rebuilds and
+    particle reordering; wall histories are keyed by (id, wall, feature).
+
+Usage
+    \table
+        Property           | Description                      | Required | Default
+        contactModel       | linearSpringDashpot, hertzMindlin | yes     |
+        rollingModel       | none, constantTorque              | no      | none
+        timeStep           | DEM time step [s]                 | no      | auto
+        collisionTimeRatio | min collision time / step         | no      | 50
+        skin               | Verlet skin [m]                   | no      | 0.1 d_min
+        reorderInterval    | list builds between reorders (0 off) | no   | 20
+        phases, wallMaterials, interactions | see materialTable | yes   |
+        walls              | wall dictionaries, see wall        | no     |
+    \endtable
+
+SourceFiles
+    demCloud.C
+    demCloudForces.C
+\*---------------------------------------------------------------------------*/
+#ifndef dem_demCloud_H
+#define dem_demCloud_H
+
+#include "particleStore.H"
+#include "materialTable.H"
+#include "contactLaw.H"
+#include "rollingModel.H"
+#include "wall.H"
+#include "neighbourSearch.H"
+#include "PtrList.H"
+#include <unordered_map>
+
+namespace Foam
+{
+namespace dem
+{
+
+class demCloud
+{
+public:
+
+    //- Key of a contact history: (id, id) or (id, wall, feature)
+    struct historyKey
+    {
+        particleStore::idType a;
+        particleStore::idType b;
+        bool operator==(const historyKey& k) const
+        {
+            return a == k.a && b == k.b;
+        }
+    };
+    struct historyHash
+    {
+        size_t operator()(const historyKey& k) const
+        {
+            return std::hash<std::uint64_t>()
+            (
+                std::uint64_t(k.a)*0x9E3779B97F4A7C15ULL ^ std::uint64_t(k.b)
+            );
+        }
+    };
+    typedef std::unordered_map<historyKey, vector, historyHash> historyMap;
+
+private:
+
+    dictionary dict_;
+    vector g_;
+    autoPtr<contactLaw> law_;
+    autoPtr<rollingModel> rolling_;
+    materialTable materials_;
+    particleStore particles_;
+    PtrList<wall> walls_;
+    neighbourSearch search_;
+
+    scalar dt_;
+    scalar givenDt_;
+    scalar collisionTimeRatio_;
+    bool skinGiven_;
+    label reorderInterval_;
+    scalar time_;
+    label step_;
+    bool initialised_;
+    bool listValid_;
+
+    //- Smallest diameter of each phase (from the size distributions)
+    std::vector<scalar> phaseMinD_;
+
+    //- Pair histories, aligned with the pair list
+    std::vector<vector> pairXi_;
+
+    //- Global ids of the listed pairs (history transfer on rebuild)
+    std::vector<particleStore::idType> savedId_;
+
+    //- Wall candidates per particle (CSR): wall index and primitive
+    std::vector<label> wallStart_;
+    std::vector<std::pair<label, label>> wallCand_;
+    std::vector<vector> wallDisp0_;
+
+    //- Wall histories
+    historyMap wallXi_;
+    historyMap wallXiNew_;
+
+    scalar maxOverlapRatio_;
+    scalar elasticEnergy_;
+
+    // Private Member Functions
+
+        void readWalls(const fileName& surfaceDir);
+        void rebuildLists();
+        void buildWallCandidates();
+        bool wallsMovedTooFar() const;
+        void computeForces();
+        void pairForces();
+        void wallForces();
+
+public:
+
+    //- Construct from demProperties; gravity [m/s^2]; STL folder
+    demCloud
+    (
+        const dictionary& dict,
+        const vector& g,
+        const fileName& surfaceDir = fileName::null
+    );
+
+    // Access
+
+        const dictionary& dict() const { return dict_; }
+        particleStore& particles() { return particles_; }
+        const particleStore& particles() const { return particles_; }
+        const materialTable& materials() const { return materials_; }
+        const contactLaw& law() const { return law_(); }
+        const PtrList<wall>& walls() const { return walls_; }
+        PtrList<wall>& walls() { return walls_; }
+        const neighbourSearch& search() const { return search_; }
+        const vector& g() const { return g_; }
+        scalar time() const { return time_; }
+        label stepIndex() const { return step_; }
+        scalar maxOverlapRatio() const { return maxOverlapRatio_; }
+        const std::vector<vector>& pairHistory() const { return pairXi_; }
+        const historyMap& wallHistory() const { return wallXi_; }
+
+    // Time step
+
+        //- Smallest collision time of the system [s]
+        scalar collisionTime() const;
+
+        //- Set the DEM step (checked against the collision time)
+        void setTimeStep();
+
+        scalar deltaT() const { return dt_; }
+
+    // Evolution
+
+        //- Add a particle of a phase; returns its index
+        label addParticle
+        (
+            const vector& x,
+            const vector& U,
+            const scalar d,
+            const label phase,
+            const vector& omega = Zero
+        );
+
+        //- Remove particle i (its contact histories go with it)
+        void removeParticle(const label i);
+
+        //- Mark the neighbour lists stale (after external edits)
+        void invalidateLists() { listValid_ = false; }
+
+        //- Force a rebuild with reorder now (keeps histories)
+        void reorderNow();
+
+        //- Advance one DEM step
+        void step();
+
+        //- Advance by at least deltaT in whole DEM steps; returns steps
+        label evolve(const scalar deltaT);
+
+        //- Set the time (restart)
+        void setTime(const scalar t, const label step) { time_ = t; step_ = step; }
+
+    // Diagnostics
+
+        scalar kineticEnergy() const { return particles_.kineticEnergy(); }
+        //- Elastic energy of the contacts at the last force evaluation [J]
+        scalar elasticEnergy() const { return elasticEnergy_; }
+        //- Potential energy in gravity relative to the origin [J]
+        scalar potentialEnergy() const;
+};
+
+} // End namespace dem
+} // End namespace Foam
+
+#endif

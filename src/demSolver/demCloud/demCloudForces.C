@@ -1,0 +1,254 @@
+#include "demCloud.H"
+#include "tangentialSpring.H"
+
+void Foam::dem::demCloud::rebuildLists()
+{
+    particleStore& p = particles_;
+    const particleStore::idType* id = p.id();
+
+    // Save the active pair histories by global ids
+    historyMap saved;
+    {
+        for (label k = 0; k < label(pairXi_.size()); ++k)
+        {
+            if (magSqr(pairXi_[k]) > 0)
+            {
+                saved[{savedId_[2*k], savedId_[2*k + 1]}] = pairXi_[k];
+            }
+        }
+    }
+
+    if
+    (
+        reorderInterval_ > 0
+     && search_.nBuilds() % reorderInterval_ == 0
+     && p.size() == p.nOwned()
+    )
+    {
+        p.reorder(search_.localityOrder(p));
+    }
+
+    search_.build(p);
+    const label nPairs = search_.nPairs();
+    const label* pr = search_.pairs();
+    pairXi_.assign(nPairs, Zero);
+    savedId_.resize(2*nPairs);
+    for (label k = 0; k < nPairs; ++k)
+    {
+        const particleStore::idType a = id[pr[2*k]], b = id[pr[2*k + 1]];
+        savedId_[2*k] = a;
+        savedId_[2*k + 1] = b;
+        if (!saved.empty())
+        {
+            auto it = saved.find({a, b});
+            if (it == saved.end()) it = saved.find({b, a});
+            if (it != saved.end())
+            {
+                // Stored as seen from the first particle of the pair
+                pairXi_[k] = (it->first.a == a) ? it->second : -it->second;
+            }
+        }
+    }
+    buildWallCandidates();
+    listValid_ = true;
+}
+
+
+void Foam::dem::demCloud::reorderNow()
+{
+    const label interval = reorderInterval_;
+    reorderInterval_ = 1;
+    rebuildLists();
+    reorderInterval_ = interval;
+}
+
+
+void Foam::dem::demCloud::buildWallCandidates()
+{
+    const particleStore& p = particles_;
+    const label n = p.nOwned();
+    wallStart_.assign(n + 1, 0);
+    wallCand_.clear();
+    wallDisp0_.resize(walls_.size());
+    forAll(walls_, wi)
+    {
+        wallDisp0_[wi] = walls_[wi].displacement();
+    }
+    DynamicList<label> prims;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar range = 0.5*p.d()[i] + search_.skin();
+        forAll(walls_, wi)
+        {
+            if (!walls_[wi].active(time_) && walls_[wi].activeUntil() <= time_)
+            {
+                continue;
+            }
+            prims.clear();
+            walls_[wi].findCandidates(p.x()[i], range, prims);
+            for (const label pm : prims) wallCand_.push_back({wi, pm});
+        }
+        wallStart_[i + 1] = label(wallCand_.size());
+    }
+}
+
+
+bool Foam::dem::demCloud::wallsMovedTooFar() const
+{
+    forAll(walls_, wi)
+    {
+        if
+        (
+            wi >= label(wallDisp0_.size())
+         || mag(walls_[wi].displacement() - wallDisp0_[wi])
+          > 0.5*search_.skin()
+        )
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+void Foam::dem::demCloud::computeForces()
+{
+    particles_.clearForces();
+    maxOverlapRatio_ = 0;
+    elasticEnergy_ = 0;
+    pairForces();
+    wallForces();
+}
+
+
+void Foam::dem::demCloud::pairForces()
+{
+    particleStore& p = particles_;
+    const vector* x = p.x();
+    const vector* U = p.U();
+    const vector* w = p.omega();
+    const scalar* d = p.d();
+    const scalar* m = p.m();
+    const label* ph = p.phase();
+    vector* f = p.f();
+    vector* t = p.t();
+    const label* pr = search_.pairs();
+    const label nPairs = search_.nPairs();
+    const bool rolling = !rolling_->inactive();
+    const contactLaw& law = law_();
+
+    contactGeometry g;
+    for (label k = 0; k < nPairs; ++k)
+    {
+        const label i = pr[2*k], j = pr[2*k + 1];
+        const vector dx = x[j] - x[i];
+        const scalar ri = 0.5*d[i], rj = 0.5*d[j];
+        const scalar dist2 = magSqr(dx);
+        if (dist2 >= sqr(ri + rj))
+        {
+            pairXi_[k] = Zero;
+            continue;
+        }
+        const scalar dist = std::sqrt(dist2);
+        g.setPair
+        (
+            x[i], U[i], w[i], ri, m[i], x[j], U[j], w[j], rj, m[j],
+            dx/dist, dist
+        );
+        const pairCoeffs& c = materials_.pair(ph[i], ph[j]);
+        const normalResult nr = law.evaluate(g, c);
+        const vector ft = tangentialSpring::force
+        (
+            pairXi_[k], g, nr.fn, nr.kt, nr.etaT, c.mu, dt_
+        );
+        const vector F = ft - nr.fn*g.n;
+        const vector nxft = g.n ^ ft;
+        vector ti = g.armI*nxft;
+        vector tj = g.armJ*nxft;
+        if (rolling)
+        {
+            const vector tr = rolling_->torque(g, nr.fn, c);
+            ti += tr;
+            tj -= tr;
+        }
+        f[i] += F;
+        f[j] -= F;
+        t[i] += ti;
+        t[j] += tj;
+        maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/min(d[i], d[j]));
+        elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+    }
+}
+
+
+void Foam::dem::demCloud::wallForces()
+{
+    if (walls_.empty()) return;
+    particleStore& p = particles_;
+    const vector* x = p.x();
+    const vector* U = p.U();
+    const vector* w = p.omega();
+    const scalar* d = p.d();
+    const scalar* m = p.m();
+    const label* ph = p.phase();
+    const particleStore::idType* id = p.id();
+    vector* f = p.f();
+    vector* t = p.t();
+    const bool rolling = !rolling_->inactive();
+    const contactLaw& law = law_();
+    const label n = p.nOwned();
+
+    wallXiNew_.clear();
+    DynamicList<wallContactPoint> hits;
+    DynamicList<label> prims;
+    contactGeometry g;
+    for (label i = 0; i < n; ++i)
+    {
+        const label s0 = wallStart_[i], s1 = wallStart_[i + 1];
+        if (s0 == s1) continue;
+        const scalar ri = 0.5*d[i];
+        label s = s0;
+        while (s < s1)
+        {
+            const label wi = wallCand_[s].first;
+            prims.clear();
+            while (s < s1 && wallCand_[s].first == wi)
+            {
+                prims.append(wallCand_[s].second);
+                ++s;
+            }
+            const wall& wl = walls_[wi];
+            if (!wl.active(time_)) continue;
+            hits.clear();
+            wl.contacts(x[i], ri, prims.cdata(), prims.size(), hits);
+            const pairCoeffs& c = materials_.pair(ph[i], wl.material());
+            for (const wallContactPoint& h : hits)
+            {
+                g.setWall(U[i], w[i], ri, m[i], wl.velocity(), h.n, h.dist);
+                const historyKey key
+                {
+                    id[i], (particleStore::idType(wi) << 40) + h.key
+                };
+                vector xi(Zero);
+                auto it = wallXi_.find(key);
+                if (it != wallXi_.end()) xi = it->second;
+
+                const normalResult nr = law.evaluate(g, c);
+                const vector ft = tangentialSpring::force
+                (
+                    xi, g, nr.fn, nr.kt, nr.etaT, c.mu, dt_
+                );
+                wallXiNew_[key] = xi;
+                f[i] += ft - nr.fn*g.n;
+                t[i] += g.armI*(g.n ^ ft);
+                if (rolling)
+                {
+                    t[i] += rolling_->torque(g, nr.fn, c);
+                }
+                maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/d[i]);
+                elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+            }
+        }
+    }
+    wallXi_.swap(wallXiNew_);
+}

@@ -1,0 +1,117 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::dem::triSurfaceWall
+
+Description
+    A wall from a triangulated surface: an STL file (ASCII or binary, any
+    format OpenFOAM's triSurface reads) in constant/triSurface, the same
+    files snappyHexMesh uses. Duplicate STL vertices are merged on reading.
+
+    Each triangle is tested with its closest point to the sphere centre,
+    which lies on its face, on one of its edges or on a vertex. A sphere
+    touches a shared edge or vertex through every triangle that owns it, so
+    contacts are reduced to one per feature:
+    - face contacts are all kept (distinct triangles: a concave corner
+      gives two genuine contacts);
+    - an edge contact is kept once per edge, and dropped if a triangle
+      owning the edge already has a face contact;
+    - a vertex contact is kept once per vertex, and dropped if a kept face
+      or edge owns the vertex.
+    A sphere rolling across a shared edge or vertex of a flat surface thus
+    feels exactly one contact.
+
+    Triangles are binned once in a uniform grid (cell size binSize) for
+    the candidate search.
+
+Usage
+    \table
+        Property | Description                          | Required | Default
+        file     | surface file in constant/triSurface  | yes      |
+        binSize  | search-grid cell size [m]             | no       | auto
+    \endtable
+    (plus the entries of wall). The automatic binSize is the mean triangle
+    bounding-box size, enlarged where needed to keep the grid below 1e6
+    cells.
+    \verbatim
+    hopper { type triSurface; file "hopper.stl"; material steel; }
+    \endverbatim
+
+SourceFiles
+    triSurfaceWall.C
+\*---------------------------------------------------------------------------*/
+#ifndef dem_triSurfaceWall_H
+#define dem_triSurfaceWall_H
+
+#include "wall.H"
+#include "FixedList.H"
+#include <vector>
+
+namespace Foam
+{
+namespace dem
+{
+
+class triSurfaceWall
+:
+    public wall
+{
+    std::vector<point> points_;
+    std::vector<FixedList<label, 3>> tris_;
+    std::vector<FixedList<label, 3>> triEdges_;
+    label nEdges_;
+    boundBox bb_;
+
+    // Search grid
+    scalar h_;
+    FixedList<label, 3> nCells_;
+    std::vector<label> cellStart_;
+    std::vector<label> cellTris_;
+    mutable std::vector<label> stamp_;
+    mutable label stampValue_;
+
+    void buildTopology();
+    void buildGrid(const scalar binSize);
+    label cellIndex(const label i, const label j, const label k) const
+    {
+        return i + nCells_[0]*(j + nCells_[1]*k);
+    }
+
+public:
+
+    TypeName("triSurface");
+
+    triSurfaceWall
+    (
+        const word& name,
+        const dictionary& dict,
+        const fileName& surfaceDir,
+        const materialTable& materials
+    );
+
+    label nTriangles() const { return label(tris_.size()); }
+    label nEdges() const { return nEdges_; }
+    label nPoints() const { return label(points_.size()); }
+
+    boundBox bounds() const override;
+
+    void findCandidates
+    (
+        const point& c,
+        const scalar range,
+        DynamicList<label>& prims
+    ) const override;
+
+    void contacts
+    (
+        const point& c,
+        const scalar r,
+        const label* prims,
+        const label nPrims,
+        DynamicList<wallContactPoint>& out
+    ) const override;
+};
+
+} // End namespace dem
+} // End namespace Foam
+
+#endif

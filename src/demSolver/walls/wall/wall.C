@@ -1,0 +1,34 @@
+#include "wall.H"
+#include "materialTable.H"
+
+namespace Foam
+{
+namespace dem
+{
+    defineTypeNameAndDebug(wall, 0);
+    defineRunTimeSelectionTable(wall, dictionary);
+}
+}
+
+Foam::dem::wall::wall
+(
+    const word& name,
+    const dictionary& dict,
+    const materialTable& materials
+)
+:
+    name_(name),
+    material_(materials.index(dict.get<word>("material"), dict)),
+    velocity_(dict.getOrDefault<vector>("velocity", Zero)),
+    activeFrom_(dict.getOrDefault<scalar>("activeFrom", -GREAT)),
+    activeUntil_(dict.getOrDefault<scalar>("activeUntil", GREAT)),
+    displacement_(Zero)
+{
+    if (activeUntil_ <= activeFrom_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Wall " << name_ << ": activeUntil " << activeUntil_
+            << " must be later than activeFrom " << activeFrom_
+            << exit(FatalIOError);
+    }
+}
