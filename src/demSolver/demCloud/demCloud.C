@@ -203,6 +203,7 @@ Foam::scalar Foam::dem::demCloud::potentialEnergy() const
 
 void Foam::dem::demCloud::step()
 {
+    for (cloudFunction& cf : functions_) cf.preStep(*this);
     if (!initialised_)
     {
         setTimeStep();
@@ -264,6 +265,7 @@ void Foam::dem::demCloud::step()
 
     time_ += dt;
     ++step_;
+    for (cloudFunction& cf : functions_) cf.postStep(*this);
 }
 
 

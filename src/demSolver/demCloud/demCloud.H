@@ -14,7 +14,9 @@ Description
         U^{n+1} = U^{n+1/2} + \tfrac{\Delta t}{2}(F^{n+1}/m + g)
     \f]
     and likewise for omega with the torque and I. Contact forces at n+1
-    use the half-step velocities.
+    use the predicted velocities \f$ U^n + \Delta t\, a^n \f$ (second-order
+    accurate damping; positions are exactly velocity Verlet's, so the
+    momentum and energy properties of velocity Verlet are kept).
 
     The time step is timeStep, or the smallest collision time divided by
     collisionTimeRatio. The collision time is taken over every phase pair
@@ -53,6 +55,7 @@ SourceFiles
 #include "rollingModel.H"
 #include "wall.H"
 #include "neighbourSearch.H"
+#include "cloudFunction.H"
 #include "PtrList.H"
 #include <unordered_map>
 
@@ -129,6 +132,9 @@ private:
     scalar maxOverlapRatio_;
     scalar elasticEnergy_;
 
+    //- Insertion, outlets, monitors
+    PtrList<cloudFunction> functions_;
+
     // Private Member Functions
 
         void readWalls(const fileName& surfaceDir);
@@ -190,6 +196,11 @@ public:
 
         //- Remove particle i (its contact histories go with it)
         void removeParticle(const label i);
+
+        //- Add a function called around every step (the cloud owns it)
+        void addFunction(cloudFunction* f) { functions_.append(f); }
+
+        PtrList<cloudFunction>& functions() { return functions_; }
 
         //- Mark the neighbour lists stale (after external edits)
         void invalidateLists() { listValid_ = false; }

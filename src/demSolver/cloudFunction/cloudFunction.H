@@ -1,0 +1,52 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::dem::cloudFunction
+
+Description
+    Something that acts on the cloud around each DEM step: insertion
+    (adds particles before the step), outlets (remove particles after it),
+    monitors. The cloud owns its functions and calls them in the order
+    they were added.
+
+    Adding or removing particles invalidates the neighbour lists, and the
+    next step rebuilds them: functions should act in batches (every few
+    steps or at a time interval), not one particle per step.
+
+SourceFiles
+    cloudFunction.H
+\*---------------------------------------------------------------------------*/
+#ifndef dem_cloudFunction_H
+#define dem_cloudFunction_H
+
+#include "word.H"
+
+namespace Foam
+{
+namespace dem
+{
+
+class demCloud;
+
+class cloudFunction
+{
+    word name_;
+
+public:
+
+    explicit cloudFunction(const word& name) : name_(name) {}
+
+    virtual ~cloudFunction() = default;
+
+    const word& name() const { return name_; }
+
+    //- Called before each step, at the time the step starts
+    virtual void preStep(demCloud&) {}
+
+    //- Called after each step, at the time the step ended
+    virtual void postStep(demCloud&) {}
+};
+
+} // End namespace dem
+} // End namespace Foam
+
+#endif
