@@ -279,3 +279,16 @@ Foam::label Foam::dem::demCloud::evolve(const scalar deltaT)
     }
     return nSteps;
 }
+
+
+Foam::label Foam::dem::demCloud::evolveTo(const scalar tEnd)
+{
+    if (!initialised_) setTimeStep();
+    label nSteps = 0;
+    while (time_ < tEnd - 0.5*dt_)
+    {
+        step();
+        ++nSteps;
+    }
+    return nSteps;
+}

@@ -214,6 +214,9 @@ public:
         //- Advance by at least deltaT in whole DEM steps; returns steps
         label evolve(const scalar deltaT);
 
+        //- Advance in whole steps until time >= tEnd - dt/2; returns steps
+        label evolveTo(const scalar tEnd);
+
         //- Set the time (restart)
         void setTime(const scalar t, const label step) { time_ = t; step_ = step; }
 
