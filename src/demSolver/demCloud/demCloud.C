@@ -30,6 +30,7 @@ Foam::dem::demCloud::demCloud
     step_(0),
     initialised_(false),
     listValid_(false),
+    displacementBound_(0),
     maxOverlapRatio_(0),
     elasticEnergy_(0)
 {
@@ -227,19 +228,28 @@ void Foam::dem::demCloud::step()
         vector* x = p.x();
         const scalar* m = p.m();
         const scalar* I = p.I();
+        scalar maxDx2 = 0;
         for (label i = 0; i < n; ++i)
         {
             const vector a = f[i]/m[i] + g_;
-            x[i] += dt*(U[i] + (0.5*dt)*a);
+            const vector dx = dt*(U[i] + (0.5*dt)*a);
+            maxDx2 = max(maxDx2, magSqr(dx));
+            x[i] += dx;
             U[i] += dt*a;
             w[i] += (dt/I[i])*t[i];
             fOld[i] = f[i];
             tOld[i] = t[i];
         }
+        displacementBound_ += std::sqrt(maxDx2);
     }
     for (wall& wl : walls_) wl.move(dt);
 
-    if (!listValid_ || search_.needsRebuild(p) || wallsMovedTooFar())
+    if
+    (
+        !listValid_
+     || displacementBound_ > 0.5*search_.skin()
+     || wallsMovedTooFar()
+    )
     {
         rebuildLists();
     }

@@ -125,9 +125,22 @@ private:
     std::vector<std::pair<label, label>> wallCand_;
     std::vector<vector> wallDisp0_;
 
-    //- Wall histories
-    historyMap wallXi_;
-    historyMap wallXiNew_;
+    //- Wall histories of the last step, in particle order (CSR by index)
+    struct wallHistory
+    {
+        historyKey key;
+        vector xi;
+    };
+    std::vector<wallHistory> wallHist_;
+    std::vector<wallHistory> wallHistNew_;
+    std::vector<label> wallHistStart_;
+    std::vector<label> wallHistStartNew_;
+
+    //- Wall histories by key, after a rebuild changed the indices
+    historyMap wallCarry_;
+
+    //- Upper bound of any particle's displacement since the last build
+    scalar displacementBound_;
 
     scalar maxOverlapRatio_;
     scalar elasticEnergy_;
@@ -170,7 +183,8 @@ public:
         label stepIndex() const { return step_; }
         scalar maxOverlapRatio() const { return maxOverlapRatio_; }
         const std::vector<vector>& pairHistory() const { return pairXi_; }
-        const historyMap& wallHistory() const { return wallXi_; }
+        //- Number of particle-wall contacts with a history
+        label nWallHistories() const { return label(wallHist_.size()); }
 
     // Time step
 

@@ -18,6 +18,12 @@ void Foam::dem::demCloud::rebuildLists()
         }
     }
 
+    // Wall histories by key: the indices are about to change
+    wallCarry_.clear();
+    for (const wallHistory& h : wallHist_) wallCarry_[h.key] = h.xi;
+    wallHist_.clear();
+    wallHistStart_.clear();
+
     if
     (
         reorderInterval_ > 0
@@ -50,6 +56,7 @@ void Foam::dem::demCloud::rebuildLists()
         }
     }
     buildWallCandidates();
+    displacementBound_ = 0;
     listValid_ = true;
 }
 
@@ -198,12 +205,16 @@ void Foam::dem::demCloud::wallForces()
     const contactLaw& law = law_();
     const label n = p.nOwned();
 
-    wallXiNew_.clear();
+    wallHistNew_.clear();
+    wallHistStartNew_.resize(n + 1);
+    const bool carried = !wallCarry_.empty();
+    const bool indexed = label(wallHistStart_.size()) == n + 1;
     DynamicList<wallContactPoint> hits;
     DynamicList<label> prims;
     contactGeometry g;
     for (label i = 0; i < n; ++i)
     {
+        wallHistStartNew_[i] = label(wallHistNew_.size());
         const label s0 = wallStart_[i], s1 = wallStart_[i + 1];
         if (s0 == s1) continue;
         const scalar ri = 0.5*d[i];
@@ -230,15 +241,34 @@ void Foam::dem::demCloud::wallForces()
                     id[i], (particleStore::idType(wi) << 40) + h.key
                 };
                 vector xi(Zero);
-                auto it = wallXi_.find(key);
-                if (it != wallXi_.end()) xi = it->second;
+                if (carried)
+                {
+                    auto it = wallCarry_.find(key);
+                    if (it != wallCarry_.end()) xi = it->second;
+                }
+                else if (indexed)
+                {
+                    for
+                    (
+                        label k = wallHistStart_[i];
+                        k < wallHistStart_[i + 1];
+                        ++k
+                    )
+                    {
+                        if (wallHist_[k].key == key)
+                        {
+                            xi = wallHist_[k].xi;
+                            break;
+                        }
+                    }
+                }
 
                 const normalResult nr = law.evaluate(g, c);
                 const vector ft = tangentialSpring::force
                 (
                     xi, g, nr.fn, nr.kt, nr.etaT, c.mu, dt_
                 );
-                wallXiNew_[key] = xi;
+                wallHistNew_.push_back({key, xi});
                 f[i] += ft - nr.fn*g.n;
                 t[i] += g.armI*(g.n ^ ft);
                 if (rolling)
@@ -250,5 +280,8 @@ void Foam::dem::demCloud::wallForces()
             }
         }
     }
-    wallXi_.swap(wallXiNew_);
+    wallHistStartNew_[n] = label(wallHistNew_.size());
+    wallHist_.swap(wallHistNew_);
+    wallHistStart_.swap(wallHistStartNew_);
+    wallCarry_.clear();
 }

@@ -27,10 +27,12 @@ int main(int argc, char* argv[])
     argList::addOption("n", "N", "number of particles (20000)");
     argList::addOption("steps", "S", "timed steps (2000)");
     argList::addOption("ratio", "R", "diameter ratio max/min (2)");
+    argList::addOption("settle", "T", "untimed settling time [s] (0.1)");
     argList args(argc, argv, false, false, false);
     const label n = args.getOrDefault<label>("n", 20000);
     const label steps = args.getOrDefault<label>("steps", 2000);
     const scalar ratio = args.getOrDefault<scalar>("ratio", 2);
+    const scalar settleTime = args.getOrDefault<scalar>("settle", 0.1);
 
     const scalar dMin = 1e-3, dMax = ratio*dMin;
     const scalar spacing = 1.01*dMax;
@@ -66,7 +68,7 @@ int main(int argc, char* argv[])
     }
 
     // Let the bed collapse into a packing before timing
-    while (cloud.time() < 0.05) cloud.step();
+    while (cloud.time() < settleTime) cloud.step();
     const label builds0 = cloud.search().nBuilds();
     clockTime clock;
     for (label s = 0; s < steps; ++s) cloud.step();

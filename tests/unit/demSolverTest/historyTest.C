@@ -45,7 +45,7 @@ TEST(tangentialHistory, survivesRebuildAndReorder)
     double xiSum = 0;
     for (const vector& xi : b->pairHistory()) xiSum += mag(xi);
     ASSERT_GT(xiSum, 0);
-    ASSERT_GT(b->wallHistory().size(), 0u);
+    ASSERT_GT(b->nWallHistories(), 0);
 
     b->reorderNow();
     const dem::particleStore& pa = a->particles();
