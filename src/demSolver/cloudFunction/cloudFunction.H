@@ -18,7 +18,7 @@ SourceFiles
 #ifndef dem_cloudFunction_H
 #define dem_cloudFunction_H
 
-#include "word.H"
+#include "dictionary.H"
 
 namespace Foam
 {
@@ -44,6 +44,12 @@ public:
 
     //- Called after each step, at the time the step ended
     virtual void postStep(demCloud&) {}
+
+    //- Store the state a restart needs (what was inserted, generators)
+    virtual void writeState(dictionary&) const {}
+
+    //- Restore the state written by writeState
+    virtual void readState(const dictionary&) {}
 };
 
 } // End namespace dem

@@ -1,0 +1,104 @@
+/*---------------------------------------------------------------------------*\
+Application
+    dpmHopperFoam
+
+Description
+    Discrete-element (DEM) solver for granular and gas-solid flows on an
+    OpenFOAM mesh: hopper filling, settling and discharge.
+
+    The cloud is configured by constant/demProperties (phases and their
+    size distributions, contact law, walls, insertion, outlets, monitors;
+    see doc/demProperties.md) and gravity by constant/g. Each time step of
+    controlDict sub-cycles several DEM steps; gasCoupling selects how the
+    gas is coupled (none: granular flow, no fluid solved).
+
+Usage
+    dpmHopperFoam [-case dir] [-parallel]
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "fvMesh.H"
+#include "uniformDimensionedFields.H"
+#include "demCloud.H"
+#include "runMonitor.H"
+#include "gasCouplingModel.H"
+#include "demCaseFunctions.H"
+
+using namespace Foam;
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "DEM solver for granular and gas-solid flows (hopper discharge)"
+    );
+    #include "setRootCase.H"
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "The DEM cloud is not yet decomposed across processors: "
+            << "run dpmHopperFoam in serial (particles carry global ids and "
+            << "the engine has ghost storage for the coming decomposition)"
+            << exit(FatalError);
+    }
+    #include "createTime.H"
+
+    Info<< "Create mesh for time = " << runTime.timeName() << nl << endl;
+    fvMesh mesh
+    (
+        IOobject
+        (
+            fvMesh::defaultRegion, runTime.timeName(), runTime,
+            IOobject::MUST_READ
+        )
+    );
+
+    IOdictionary demProperties
+    (
+        IOobject
+        (
+            "demProperties", runTime.constant(), mesh,
+            IOobject::MUST_READ_IF_MODIFIED, IOobject::NO_WRITE
+        )
+    );
+    uniformDimensionedVectorField g
+    (
+        IOobject("g", runTime.constant(), mesh, IOobject::MUST_READ)
+    );
+
+    dem::demCloud cloud
+    (
+        demProperties, g.value(), runTime.constant()/"triSurface"
+    );
+    demCaseFunctions caseFunctions(mesh, cloud, demProperties);
+    autoPtr<gasCouplingModel> coupling =
+        gasCouplingModel::New(demProperties, mesh, cloud);
+
+    dem::runMonitor monitor(cloud);
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+        const label n0 = cloud.particles().nOwned();
+        const label nSteps = coupling->evolve(runTime.value());
+        monitor.addSteps(nSteps, (n0 + cloud.particles().nOwned())/2);
+
+        Info<< "Time = " << runTime.timeName() << ", " << nSteps
+            << " DEM steps" << nl;
+        monitor.report(Info, runTime.endTime().value());
+        caseFunctions.report(Info);
+
+        if (runTime.writeTime())
+        {
+            caseFunctions.write();
+        }
+        runTime.write();
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End: particle-steps per second " << monitor.particleStepsPerSecond()
+        << nl << endl;
+    return 0;
+}

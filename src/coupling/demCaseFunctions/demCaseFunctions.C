@@ -1,0 +1,176 @@
+#include "demCaseFunctions.H"
+#include "cloudReader.H"
+#include "clockTime.H"
+#include "Time.H"
+#include "insertionManager.H"
+#include "IOdictionary.H"
+#include "OSspecific.H"
+
+Foam::demCaseFunctions::demCaseFunctions
+(
+    const fvMesh& mesh,
+    dem::demCloud& cloud,
+    const dictionary& demDict
+)
+:
+    mesh_(mesh),
+    cloud_(cloud),
+    outputDict_(demDict.subOrEmptyDict("output")),
+    cloudName_(outputDict_.getOrDefault<word>("cloudName", "demCloud")),
+    locator_(mesh),
+    cells_(),
+    lagWriter_(locator_, cloudName_),
+    vtkWriter_()
+{
+    if (outputDict_.getOrDefault<bool>("writeVTK", true))
+    {
+        vtkWriter_.reset
+        (
+            new vtkCloudWriter
+            (
+                mesh.time(), outputDict_, cloud.materials().names()
+            )
+        );
+    }
+    cloud_.setTime(mesh.time().value(), 0);
+    const bool restarted = readRestart();
+    const Time& runTime = mesh.time();
+    ledger_ = dem::insertionManager::addFunctions
+    (
+        cloud_, demDict, runTime.path(), runTime.path()/"postProcessing"
+    );
+    if (restarted)
+    {
+        readState();
+    }
+}
+
+
+void Foam::demCaseFunctions::readState()
+{
+    const Time& runTime = mesh_.time();
+    const fileName file = runTime.timePath()/"uniform"/"demState";
+    if (!isFile(file))
+    {
+        WarningInFunction
+            << "No " << file << ": insertion restarts from its beginning"
+            << endl;
+        return;
+    }
+    IOdictionary state
+    (
+        IOobject
+        (
+            "demState", runTime.timeName(), "uniform", mesh_,
+            IOobject::MUST_READ, IOobject::NO_WRITE, false
+        )
+    );
+    cloud_.setTime(runTime.value(), state.get<label>("step"));
+    const dictionary& walls = state.subDict("walls");
+    for (dem::wall& w : cloud_.walls())
+    {
+        if (walls.found(w.name()))
+        {
+            w.setDisplacement(walls.get<vector>(w.name()));
+        }
+    }
+    const dictionary& funcs = state.subDict("functions");
+    for (dem::cloudFunction& f : cloud_.functions())
+    {
+        if (funcs.found(f.name()))
+        {
+            f.readState(funcs.subDict(f.name()));
+        }
+    }
+}
+
+
+void Foam::demCaseFunctions::writeState() const
+{
+    const Time& runTime = mesh_.time();
+    IOdictionary state
+    (
+        IOobject
+        (
+            "demState", runTime.timeName(), "uniform", mesh_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        )
+    );
+    state.add("step", cloud_.stepIndex());
+    dictionary walls;
+    for (const dem::wall& w : cloud_.walls())
+    {
+        walls.add(w.name(), w.displacement());
+    }
+    state.add("walls", walls);
+    dictionary funcs;
+    for (const dem::cloudFunction& f : cloud_.functions())
+    {
+        dictionary fd;
+        f.writeState(fd);
+        if (!fd.empty()) funcs.add(f.name(), fd);
+    }
+    state.add("functions", funcs);
+    mkDir(runTime.timePath()/"uniform");
+    state.regIOobject::writeObject
+    (
+        IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED,
+        true
+    );
+}
+
+
+bool Foam::demCaseFunctions::readRestart()
+{
+    if (!cloudReader::found(mesh_, cloudName_))
+    {
+        return false;
+    }
+    const cloudReader reader(mesh_, cloudName_);
+    reader.addTo(cloud_.particles(), cloud_.materials());
+    cloud_.invalidateLists();
+    cells_ = reader.cells();
+    Info<< "Read " << reader.size() << " particles of cloud " << cloudName_
+        << " at time " << mesh_.time().timeName() << nl << endl;
+    return true;
+}
+
+
+void Foam::demCaseFunctions::report(Ostream& os) const
+{
+    if (!ledger_) return;
+    const dem::materialTable& mats = cloud_.materials();
+    os  << "    mass [kg] inserted/discharged:";
+    for (label ph = 0; ph < mats.nPhases(); ++ph)
+    {
+        os  << ' ' << mats.name(ph) << ' ' << ledger_->massInserted(ph)
+            << '/' << ledger_->massRemoved(ph);
+    }
+    os  << endl;
+}
+
+
+void Foam::demCaseFunctions::write()
+{
+    clockTime clock;
+    const dem::particleStore& p = cloud_.particles();
+    if (cells_.size() != p.nOwned())
+    {
+        cells_.setSize(p.nOwned(), -1);
+    }
+    const label nOutside = locator_.locate(p, cells_);
+    const scalar tLocate = clock.timeIncrement();
+    lagWriter_.write(p, cells_);
+    const scalar tLag = clock.timeIncrement();
+    scalar tVtk = 0;
+    if (vtkWriter_.valid())
+    {
+        vtkWriter_->write(p);
+        tVtk = clock.timeIncrement();
+    }
+    writeState();
+    Info<< "Wrote cloud " << cloudName_ << ": " << p.nOwned() << " particles ("
+        << nOutside << " outside the mesh); locate " << 1e3*tLocate
+        << " ms, lagrangian " << 1e3*tLag << " ms, VTK " << 1e3*tVtk
+        << " ms" << endl;
+}

@@ -1,0 +1,116 @@
+#include "massLedger.H"
+#include <cmath>
+
+namespace
+{
+    //- 2^100
+    const Foam::scalar scale = std::ldexp(1.0, 100);
+}
+
+
+Foam::dem::massLedger::massLedger(const label nPhases)
+:
+    nPhases_(nPhases),
+    nInserted_(nPhases, 0),
+    nRemoved_(nPhases, 0),
+    mInserted_(nPhases, 0),
+    mRemoved_(nPhases, 0)
+{}
+
+
+Foam::dem::massLedger::exactMass Foam::dem::massLedger::toExact
+(
+    const scalar m
+)
+{
+    return exactMass(m*scale);
+}
+
+
+Foam::scalar Foam::dem::massLedger::toScalar(const exactMass m)
+{
+    return scalar(m)/scale;
+}
+
+
+void Foam::dem::massLedger::addExisting(const particleStore& p)
+{
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        inserted(p.phase()[i], p.m()[i]);
+    }
+}
+
+
+void Foam::dem::massLedger::inserted(const label phase, const scalar m)
+{
+    ++nInserted_[phase];
+    mInserted_[phase] += toExact(m);
+}
+
+
+void Foam::dem::massLedger::removed
+(
+    const scalar time,
+    const particleStore& p,
+    const label i
+)
+{
+    const label ph = p.phase()[i];
+    ++nRemoved_[ph];
+    mRemoved_[ph] += toExact(p.m()[i]);
+    events_.push_back({time, p.id()[i], ph, p.d()[i], p.m()[i]});
+}
+
+
+Foam::scalar Foam::dem::massLedger::massInserted(const label ph) const
+{
+    return toScalar(mInserted_[ph]);
+}
+
+
+Foam::scalar Foam::dem::massLedger::massRemoved(const label ph) const
+{
+    return toScalar(mRemoved_[ph]);
+}
+
+
+Foam::label Foam::dem::massLedger::nInDomain
+(
+    const particleStore& p,
+    const label ph
+)
+{
+    label n = 0;
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        if (p.phase()[i] == ph) ++n;
+    }
+    return n;
+}
+
+
+Foam::dem::massLedger::exactMass Foam::dem::massLedger::exactInDomain
+(
+    const particleStore& p,
+    const label ph
+)
+{
+    exactMass m = 0;
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        if (p.phase()[i] == ph) m += toExact(p.m()[i]);
+    }
+    return m;
+}
+
+
+bool Foam::dem::massLedger::balanced(const particleStore& p) const
+{
+    for (label ph = 0; ph < nPhases_; ++ph)
+    {
+        if (nInserted_[ph] != nInDomain(p, ph) + nRemoved_[ph]) return false;
+        if (mInserted_[ph] != exactInDomain(p, ph) + mRemoved_[ph]) return false;
+    }
+    return true;
+}

@@ -1,0 +1,23 @@
+#include "monitorModel.H"
+
+Foam::autoPtr<Foam::dem::monitorModel> Foam::dem::monitorModel::New
+(
+    const word& name,
+    const dictionary& dict,
+    const demCloud& cloud,
+    const fileName& outputDir,
+    const std::shared_ptr<massLedger>& ledger
+)
+{
+    const word modelType(dict.get<word>("type"));
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown monitor type " << modelType << " for monitor " << name
+            << nl << "Valid types: "
+            << dictionaryConstructorTablePtr_->sortedToc()
+            << exit(FatalIOError);
+    }
+    return cstrIter()(name, dict, cloud, outputDir, ledger);
+}
