@@ -103,7 +103,9 @@ Foam::dem::triSurfaceWall::triSurfaceWall
     wall(name, dict, materials),
     nEdges_(0),
     h_(0),
-    stampValue_(0)
+    stampValue_(0),
+    binSize_(0),
+    searchRange_(0)
 {
     fileName file(dict.get<fileName>("file"));
     file.expand();
@@ -133,10 +135,24 @@ Foam::dem::triSurfaceWall::triSurfaceWall
     }
     bb_ = boundBox(pts);
     buildTopology();
-    buildGrid(readScalarInRangeOrDefault(dict, "binSize", 0, 0, unbounded));
+    binSize_ = readScalarInRangeOrDefault(dict, "binSize", 0, 0, unbounded);
+    buildGrid(binSize_);
     Info<< "DEM wall " << name << ": " << file.name() << ", " << tris_.size()
         << " triangles, " << nEdges_ << " edges, " << points_.size()
         << " points, search cell " << h_ << " m" << endl;
+}
+
+
+void Foam::dem::triSurfaceWall::setSearchRange(const scalar range)
+{
+    if (binSize_ > 0 || range <= searchRange_) return;
+    searchRange_ = range;
+    if (h_ > 4*range || h_ < range)
+    {
+        cellStart_.clear();
+        cellTris_.clear();
+        buildGrid(2*range);
+    }
 }
 
 

@@ -20,8 +20,10 @@ Description
     A sphere rolling across a shared edge or vertex of a flat surface thus
     feels exactly one contact.
 
-    Triangles are binned once in a uniform grid (cell size binSize) for
-    the candidate search.
+    Triangles are binned in a uniform grid for the candidate search, with
+    cells of twice the largest search range the cloud asks for (particle
+    radius plus skin), enlarged where needed to keep the grid below 1e6
+    cells, or of binSize when given.
 
 Usage
     \table
@@ -29,9 +31,7 @@ Usage
         file     | surface file in constant/triSurface  | yes      |
         binSize  | search-grid cell size [m]             | no       | auto
     \endtable
-    (plus the entries of wall). The automatic binSize is the mean triangle
-    bounding-box size, enlarged where needed to keep the grid below 1e6
-    cells.
+    (plus the entries of wall).
     \verbatim
     hopper { type triSurface; file "hopper.stl"; material steel; }
     \endverbatim
@@ -68,6 +68,8 @@ class triSurfaceWall
     std::vector<label> cellTris_;
     mutable std::vector<label> stamp_;
     mutable label stampValue_;
+    scalar binSize_;
+    scalar searchRange_;
 
     void buildTopology();
     void buildGrid(const scalar binSize);
@@ -93,6 +95,10 @@ public:
     label nPoints() const { return label(points_.size()); }
 
     boundBox bounds() const override;
+
+    //- Rebuild the search grid with cells of twice the range if the
+    //- current cells are much larger (binSize not given)
+    void setSearchRange(const scalar range) override;
 
     void findCandidates
     (

@@ -127,6 +127,9 @@ public:
     //- Bounding box in the current position
     virtual boundBox bounds() const = 0;
 
+    //- Largest search range the cloud will ask for (tunes the search)
+    virtual void setSearchRange(const scalar range) {}
+
     //- Append the primitives within range of point c
     virtual void findCandidates
     (

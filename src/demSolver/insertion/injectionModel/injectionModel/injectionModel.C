@@ -1,3 +1,4 @@
+#include "DynamicList.H"
 #include <sstream>
 #include "injectionModel.H"
 #include "demCloud.H"
@@ -141,15 +142,28 @@ Foam::scalar Foam::dem::injectionModel::sphereMass
 
 void Foam::dem::injectionModel::writeState(dictionary& dict) const
 {
+    // One string per word of the state: dictionary strings are short
     std::ostringstream os;
     os << gen_;
-    dict.add("generator", string(os.str()));
+    std::istringstream is(os.str());
+    DynamicList<string> words;
+    for (std::string w; is >> w; )
+    {
+        words.append(w);
+    }
+    dict.add("generator", List<string>(words));
 }
 
 
 void Foam::dem::injectionModel::readState(const dictionary& dict)
 {
-    std::istringstream is(dict.get<string>("generator"));
+    const List<string> words(dict.get<List<string>>("generator"));
+    std::string all;
+    for (const string& w : words)
+    {
+        all += w + ' ';
+    }
+    std::istringstream is(all);
     is >> gen_;
     if (is.fail())
     {
