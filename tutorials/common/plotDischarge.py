@@ -15,6 +15,7 @@ Writes <case>/discharge.png and <case>/discharge_summary.txt.
 """
 import argparse
 import glob
+import json
 import math
 import os
 import sys
@@ -92,6 +93,7 @@ def main():
     mdis = data[:, itot]
     mdom = data[:, itot + 1:].sum(axis=1)
     lines = []
+    summary = {}
 
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(t, 1e3*mdis, label="discharged")
@@ -106,6 +108,7 @@ def main():
         ax.plot(t[sel], 1e3*(rate*t[sel] + c0), "k--",
                 label="fit 20-80 %%: %.3g g/s" % (1e3*rate))
         lines.append("steady discharge rate (20-80 %% fit): %.6g kg/s" % rate)
+        summary["rate"] = rate
         if a.D0 and a.d:
             open_time = a.openTime if a.openTime is not None else t[0]
             bd = bulk_density(a.case, open_time, a.d, a.rhoS)
@@ -116,6 +119,8 @@ def main():
                              "fraction %.3f)" % (tb, rho_b, phi))
                 lines.append("Beverloo (C 0.58, k 1.5): %.6g kg/s; "
                              "simulated/Beverloo %.3f" % (W, rate/W))
+                summary.update(bulkDensity=rho_b, solidsFraction=phi,
+                               beverloo=W, ratio=rate/W)
     else:
         lines.append("discharge not reached 80 % of the mass: no steady rate")
     ax.legend()
@@ -126,6 +131,8 @@ def main():
     lines.append("plot: " + os.path.abspath(png))
     with open(os.path.join(a.case, "discharge_summary.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
+    with open(os.path.join(a.case, "discharge_summary.json"), "w") as f:
+        json.dump(summary, f, indent=1)
     print("\n".join("plotDischarge.py: " + s for s in lines))
 
 
