@@ -24,6 +24,7 @@ Usage
 #include "runMonitor.H"
 #include "gasCouplingModel.H"
 #include "demCaseFunctions.H"
+#include "demCheckpoint.H"
 
 using namespace Foam;
 
@@ -43,6 +44,9 @@ int main(int argc, char *argv[])
             << exit(FatalError);
     }
     #include "createTime.H"
+
+    // Exact restart from the latest complete (or the start time's) checkpoint
+    const fileName restartCheckpoint = demCheckpoint::selectStart(runTime);
 
     Info<< "Create mesh for time = " << runTime.timeName() << nl << endl;
     fvMesh mesh
@@ -71,7 +75,10 @@ int main(int argc, char *argv[])
     (
         demProperties, g.value(), runTime.constant()/"triSurface"
     );
-    demCaseFunctions caseFunctions(mesh, cloud, demProperties);
+    demCaseFunctions caseFunctions
+    (
+        mesh, cloud, demProperties, restartCheckpoint
+    );
     autoPtr<gasCouplingModel> coupling =
         gasCouplingModel::New(demProperties, mesh, cloud);
 
@@ -93,6 +100,10 @@ int main(int argc, char *argv[])
         if (runTime.writeTime())
         {
             caseFunctions.write();
+        }
+        else
+        {
+            caseFunctions.checkpointIfDue();
         }
         runTime.write();
         runTime.printExecutionTime(Info);

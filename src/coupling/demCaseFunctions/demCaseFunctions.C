@@ -1,16 +1,19 @@
 #include "demCaseFunctions.H"
+#include "meshPatchResolver.H"
 #include "cloudReader.H"
 #include "clockTime.H"
 #include "Time.H"
 #include "insertionManager.H"
 #include "IOdictionary.H"
 #include "OSspecific.H"
+#include "demCheckpoint.H"
 
 Foam::demCaseFunctions::demCaseFunctions
 (
     const fvMesh& mesh,
     dem::demCloud& cloud,
-    const dictionary& demDict
+    const dictionary& demDict,
+    const fileName& restartCheckpoint
 )
 :
     mesh_(mesh),
@@ -20,7 +23,18 @@ Foam::demCaseFunctions::demCaseFunctions
     locator_(mesh),
     cells_(),
     lagWriter_(locator_, cloudName_),
-    vtkWriter_()
+    vtkWriter_(),
+    demDict_(demDict),
+    writeCheckpoints_
+    (
+        demDict.subOrEmptyDict("checkpoint").getOrDefault<bool>("write", true)
+    ),
+    wallInterval_
+    (
+        demDict.subOrEmptyDict("checkpoint")
+            .getOrDefault<scalar>("checkpointWallInterval", 0)
+    ),
+    lastCheckpointWall_(mesh.time().elapsedClockTime())
 {
     if (outputDict_.getOrDefault<bool>("writeVTK", true))
     {
@@ -33,17 +47,85 @@ Foam::demCaseFunctions::demCaseFunctions
         );
     }
     cloud_.setTime(mesh.time().value(), 0);
-    const bool restarted = readRestart();
     const Time& runTime = mesh.time();
+    // Mesh patches named in demProperties, checked before any DEM step
+    const dictionary resolved(meshPatchResolver(mesh).resolve(demDict));
+    if (!restartCheckpoint.empty())
+    {
+        // Exact restart: particles first (the ledger books them), then the
+        // functions, then the engine, function and ledger states
+        const demCheckpoint::data d = demCheckpoint::read(restartCheckpoint);
+        if
+        (
+            d.demPropertiesHash
+         != demCheckpoint::hash(demCheckpoint::toText(demDict))
+        )
+        {
+            WarningInFunction
+                << "demProperties changed since checkpoint "
+                << restartCheckpoint << " was written: the restart is not "
+                << "a continuation of the same run" << endl;
+        }
+        demCheckpoint::addParticles(d, cloud_);
+        cloud_.setTime(d.engine.time, d.engine.step);
+        ledger_ = dem::insertionManager::addFunctions
+        (
+            cloud_, resolved, runTime.path(), runTime.path()/"postProcessing"
+        );
+        demCheckpoint::restore(d, cloud_, ledger_.get());
+        Info<< "Restarted " << d.size() << " particles from checkpoint "
+            << restartCheckpoint << " (DEM step " << d.engine.step
+            << ", t = " << d.engine.time << " s)" << nl << endl;
+        return;
+    }
+    const bool restarted = readRestart();
+    if (!restarted && demDict.found("initialPacking"))
+    {
+        demCheckpoint::addPacking(demDict.subDict("initialPacking"), cloud_);
+    }
     ledger_ = dem::insertionManager::addFunctions
     (
-        cloud_, demDict, runTime.path(), runTime.path()/"postProcessing"
+        cloud_, resolved, runTime.path(), runTime.path()/"postProcessing"
     );
     if (restarted)
     {
         readState();
     }
 }
+
+
+void Foam::demCaseFunctions::writeCheckpoint()
+{
+    clockTime clock;
+    const Time& runTime = mesh_.time();
+    const fileName file = demCheckpoint::fileFor
+    (
+        runTime.path()/"checkpoints", runTime.timeName()
+    );
+    demCheckpoint::write
+    (
+        file, cloud_, ledger_.get(), demDict_, runTime.value(),
+        runTime.timeIndex(), runTime.timeName()
+    );
+    lastCheckpointWall_ = runTime.elapsedClockTime();
+    Info<< "Wrote checkpoint " << file.name() << " ("
+        << cloud_.particles().nOwned() << " particles) in "
+        << 1e3*clock.timeIncrement() << " ms" << endl;
+}
+
+
+void Foam::demCaseFunctions::checkpointIfDue()
+{
+    if
+    (
+        wallInterval_ > 0
+     && mesh_.time().elapsedClockTime() - lastCheckpointWall_ >= wallInterval_
+    )
+    {
+        writeCheckpoint();
+    }
+}
+
 
 
 void Foam::demCaseFunctions::readState()
@@ -169,6 +251,10 @@ void Foam::demCaseFunctions::write()
         tVtk = clock.timeIncrement();
     }
     writeState();
+    if (writeCheckpoints_)
+    {
+        writeCheckpoint();
+    }
     Info<< "Wrote cloud " << cloudName_ << ": " << p.nOwned() << " particles ("
         << nOutside << " outside the mesh); locate " << 1e3*tLocate
         << " ms, lagrangian " << 1e3*tLag << " ms, VTK " << 1e3*tVtk

@@ -24,6 +24,24 @@ Usage
     output { cloudName demCloud; writeVTK true; compressionLevel 1; }
     \endverbatim
 
+    Checkpoints (HDF5, see demCheckpoint and doc/fileFormats.md): at every
+    write time, and every checkpointWallInterval seconds of wall-clock
+    time, <case>/checkpoints/demState_<time>.h5. A restart (see
+    demCheckpoint::selectStart) continues exactly from it. A fresh start
+    can take the particles of another case's checkpoint (initialPacking).
+    \table
+        Property               | Description                | Required | Default
+        checkpoint/write       | write checkpoints          | no       | true
+        checkpoint/checkpointWallInterval | wall-clock interval [s], 0 off | no | 0
+        initialPacking/file    | checkpoint to take the particles from | no |
+        initialPacking/phases  | phase names to take        | no       | all
+        initialPacking/offset  | translation [m]            | no       | (0 0 0)
+    \endtable
+    \verbatim
+    checkpoint { write true; checkpointWallInterval 3600; }
+    initialPacking { file "../settled/checkpoints/demState_0.5.h5"; }
+    \endverbatim
+
 SourceFiles
     demCaseFunctions.C
 \*---------------------------------------------------------------------------*/
@@ -53,6 +71,10 @@ class demCaseFunctions
     lagrangianCloudWriter lagWriter_;
     autoPtr<vtkCloudWriter> vtkWriter_;
     std::shared_ptr<dem::massLedger> ledger_;
+    const dictionary& demDict_;
+    bool writeCheckpoints_;
+    scalar wallInterval_;
+    scalar lastCheckpointWall_;
 
     //- Read the cloud and the functions' state of the start time
     bool readRestart();
@@ -65,8 +87,15 @@ public:
     (
         const fvMesh& mesh,
         dem::demCloud& cloud,
-        const dictionary& demDict
+        const dictionary& demDict,
+        const fileName& restartCheckpoint = fileName::null
     );
+
+    //- Write a checkpoint of the current time
+    void writeCheckpoint();
+
+    //- Write a checkpoint if the wall-clock interval has passed
+    void checkpointIfDue();
 
     //- Print the insertion and discharge summary
     void report(Ostream& os) const;

@@ -32,7 +32,9 @@ Foam::dem::demCloud::demCloud
     listValid_(false),
     displacementBound_(0),
     maxOverlapRatio_(0),
-    elasticEnergy_(0)
+    elasticEnergy_(0),
+    trackEnergy_(false),
+    buildOffset_(0)
 {
     if (skinGiven_)
     {
@@ -159,7 +161,7 @@ void Foam::dem::demCloud::setTimeStep()
         {
             dMin = min(dMin, particles_.d()[i]);
         }
-        search_.setSkin(0.1*dMin);
+        search_.setSkin(0.3*dMin);
     }
 }
 

@@ -36,7 +36,7 @@ Usage
         rollingModel       | none, constantTorque              | no      | none
         timeStep           | DEM time step [s]                 | no      | auto
         collisionTimeRatio | min collision time / step         | no      | 50
-        skin               | Verlet skin [m]                   | no      | 0.1 d_min
+        skin               | Verlet skin [m]                   | no      | 0.3 d_min
         reorderInterval    | list builds between reorders (0 off) | no   | 20
         phases, wallMaterials, interactions | see materialTable | yes   |
         walls              | wall dictionaries, see wall        | no     |
@@ -89,6 +89,27 @@ public:
         }
     };
     typedef std::unordered_map<historyKey, vector, historyHash> historyMap;
+
+    //- Engine state a restart needs besides the particles (checkpoint)
+    struct engineState
+    {
+        bool initialised = false;
+        scalar time = 0;
+        label step = 0;
+        scalar deltaT = 0;
+        scalar skin = 0;
+        //- Neighbour-list builds so far (reorder counter)
+        label nBuilds = 0;
+        scalar displacementBound = 0;
+        //- Pair histories: the two ids of each pair (2 per pair), spring
+        std::vector<particleStore::idType> pairIds;
+        std::vector<vector> pairXi;
+        //- Wall histories: particle id, wall index, feature key, spring
+        std::vector<particleStore::idType> wallIds;
+        std::vector<label> wallIndex;
+        std::vector<label> wallFeature;
+        std::vector<vector> wallXi;
+    };
 
 private:
 
@@ -145,8 +166,15 @@ private:
     scalar maxOverlapRatio_;
     scalar elasticEnergy_;
 
+    //- Sum the contacts' elastic energy at each force evaluation
+    bool trackEnergy_;
+
     //- Insertion, outlets, monitors
     PtrList<cloudFunction> functions_;
+
+    //- Builds before this cloud's search existed (restart): the reorder
+    //  counter is search_.nBuilds() + buildOffset_
+    label buildOffset_;
 
     // Private Member Functions
 
@@ -234,10 +262,33 @@ public:
         //- Set the time (restart)
         void setTime(const scalar t, const label step) { time_ = t; step_ = step; }
 
+    // Checkpoint (exact restart)
+
+        //- Rebuild the neighbour lists now, without reordering (histories
+        //  kept). Call at every checkpoint, before checkpointState(): the
+        //  restarted run rebuilds from the identical state, so pair order
+        //  and force summation order match bitwise
+        void prepareCheckpoint();
+
+        //- The engine state (after prepareCheckpoint)
+        engineState checkpointState() const;
+
+        //- Restore the engine state; the particles must be in the store
+        //  in the saved order, with f and t of the last step
+        void restoreCheckpoint(const engineState& s);
+
+        //- Neighbour-list builds so far, including those before a restart
+        label nBuilds() const { return search_.nBuilds() + buildOffset_; }
+
     // Diagnostics
 
         scalar kineticEnergy() const { return particles_.kineticEnergy(); }
-        //- Elastic energy of the contacts at the last force evaluation [J]
+        //- Sum the contacts' elastic energy from the next step on (costs
+        //- a few per cent of the contact loop)
+        void trackEnergy(const bool on = true) { trackEnergy_ = on; }
+
+        //- Elastic energy of the normal springs at the last force
+        //- evaluation [J] (zero unless trackEnergy)
         scalar elasticEnergy() const { return elasticEnergy_; }
         //- Potential energy in gravity relative to the origin [J]
         scalar potentialEnergy() const;

@@ -1,10 +1,10 @@
 #include "demCloud.H"
 #include "tangentialSpring.H"
+#include <algorithm>
 
 void Foam::dem::demCloud::rebuildLists()
 {
     particleStore& p = particles_;
-    const particleStore::idType* id = p.id();
 
     // Save the active pair histories by global ids
     historyMap saved;
@@ -18,8 +18,9 @@ void Foam::dem::demCloud::rebuildLists()
         }
     }
 
-    // Wall histories by key: the indices are about to change
-    wallCarry_.clear();
+    // Wall histories by key: the indices are about to change. A carry
+    // not yet consumed by a force evaluation (two builds in a row) is kept
+    if (!wallHist_.empty()) wallCarry_.clear();
     for (const wallHistory& h : wallHist_) wallCarry_[h.key] = h.xi;
     wallHist_.clear();
     wallHistStart_.clear();
@@ -27,7 +28,7 @@ void Foam::dem::demCloud::rebuildLists()
     if
     (
         reorderInterval_ > 0
-     && search_.nBuilds() % reorderInterval_ == 0
+     && (search_.nBuilds() + buildOffset_) % reorderInterval_ == 0
      && p.size() == p.nOwned()
     )
     {
@@ -35,6 +36,8 @@ void Foam::dem::demCloud::rebuildLists()
     }
 
     search_.build(p);
+    // After the reorder: it reallocates the arrays
+    const particleStore::idType* id = p.id();
     const label nPairs = search_.nPairs();
     const label* pr = search_.pairs();
     pairXi_.assign(nPairs, Zero);
@@ -70,6 +73,98 @@ void Foam::dem::demCloud::reorderNow()
 }
 
 
+void Foam::dem::demCloud::prepareCheckpoint()
+{
+    if (!initialised_) return;
+    const label interval = reorderInterval_;
+    reorderInterval_ = 0;
+    rebuildLists();
+    reorderInterval_ = interval;
+}
+
+
+Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
+{
+    engineState s;
+    s.initialised = initialised_;
+    s.time = time_;
+    s.step = step_;
+    s.deltaT = dt_;
+    s.skin = search_.skin();
+    s.nBuilds = nBuilds();
+    s.displacementBound = displacementBound_;
+    for (label k = 0; k < label(pairXi_.size()); ++k)
+    {
+        if (magSqr(pairXi_[k]) > 0)
+        {
+            s.pairIds.push_back(savedId_[2*k]);
+            s.pairIds.push_back(savedId_[2*k + 1]);
+            s.pairXi.push_back(pairXi_[k]);
+        }
+    }
+    // Wall histories: the carry (after a rebuild) and the indexed ones,
+    // sorted by key so that the file does not depend on hashing order
+    std::vector<std::pair<historyKey, vector>> w(wallCarry_.begin(), wallCarry_.end());
+    for (const wallHistory& h : wallHist_)
+    {
+        if (!wallCarry_.count(h.key)) w.push_back({h.key, h.xi});
+    }
+    std::sort
+    (
+        w.begin(), w.end(),
+        [](const std::pair<historyKey, vector>& p, const std::pair<historyKey, vector>& q)
+        {
+            return p.first.a < q.first.a
+                || (p.first.a == q.first.a && p.first.b < q.first.b);
+        }
+    );
+    for (const auto& e : w)
+    {
+        const particleStore::idType wi = e.first.b >> 40;
+        s.wallIds.push_back(e.first.a);
+        s.wallIndex.push_back(label(wi));
+        s.wallFeature.push_back(label(e.first.b - (wi << 40)));
+        s.wallXi.push_back(e.second);
+    }
+    return s;
+}
+
+
+void Foam::dem::demCloud::restoreCheckpoint(const engineState& s)
+{
+    time_ = s.time;
+    step_ = s.step;
+    listValid_ = false;
+    if (!s.initialised)
+    {
+        return;
+    }
+    dt_ = s.deltaT;
+    search_.setSkin(s.skin);
+    pairXi_ = s.pairXi;
+    savedId_ = s.pairIds;
+    wallHist_.clear();
+    wallHistStart_.clear();
+    wallCarry_.clear();
+    for (size_t k = 0; k < s.wallIds.size(); ++k)
+    {
+        const historyKey key
+        {
+            s.wallIds[k],
+            (particleStore::idType(s.wallIndex[k]) << 40) + s.wallFeature[k]
+        };
+        wallHist_.push_back({key, s.wallXi[k]});
+    }
+    const label interval = reorderInterval_;
+    reorderInterval_ = 0;
+    rebuildLists();
+    reorderInterval_ = interval;
+    buildOffset_ = s.nBuilds - search_.nBuilds();
+    displacementBound_ = s.displacementBound;
+    initialised_ = true;
+}
+
+
 void Foam::dem::demCloud::buildWallCandidates()
 {
     const particleStore& p = particles_;
@@ -81,6 +176,13 @@ void Foam::dem::demCloud::buildWallCandidates()
     {
         wallDisp0_[wi] = walls_[wi].displacement();
     }
+    scalar maxRange = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        maxRange = max(maxRange, 0.5*p.d()[i] + search_.skin());
+    }
+    for (wall& w : walls_) w.setSearchRange(maxRange);
+
     DynamicList<label> prims;
     for (label i = 0; i < n; ++i)
     {
@@ -183,7 +285,10 @@ void Foam::dem::demCloud::pairForces()
         t[i] += ti;
         t[j] += tj;
         maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/min(d[i], d[j]));
-        elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+        if (trackEnergy_)
+        {
+            elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+        }
     }
 }
 
@@ -276,7 +381,10 @@ void Foam::dem::demCloud::wallForces()
                     t[i] += rolling_->torque(g, nr.fn, c);
                 }
                 maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/d[i]);
-                elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+                if (trackEnergy_)
+        {
+            elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+        }
             }
         }
     }

@@ -35,8 +35,13 @@ Description
     CSV format: fields separated by \c separator (one character), white
     space around fields and double quotes are stripped; lines starting
     with # and empty lines are ignored. With \c header true the first
-    remaining line holds the column names. HDF5 files (.h5, .hdf5) are not
-    yet supported.
+    remaining line holds the column names.
+
+    HDF5 files (.h5, .hdf5), e.g. a DEM checkpoint (doc/fileFormats.md):
+    the float64 one-dimensional dataset \c dataset (default /particles/d);
+    with \c phase, only the entries whose <group>/phase index names that
+    phase in /phases/name. \c column, \c header, \c separator are not
+    used.
 
 Usage
     \table
@@ -47,6 +52,8 @@ Usage
         header    | First line holds the column names            | no  | true for a column name, else false
         separator | Field separator                              | no       | ","
         basis     | number or mass                               | no       | number
+        dataset   | HDF5: dataset of the diameters               | no       | /particles/d
+        phase     | HDF5: take only this phase (by name)         | no       | all
     \endtable
 
     Example:
@@ -100,6 +107,9 @@ class fromFile
 
         //- Read the column of the CSV file
         static scalarList readDiameters(const dictionary& dict);
+
+        //- Read the diameters of an HDF5 file (a DEM checkpoint)
+        static scalarList readHdf5Diameters(const dictionary& dict);
 
         //- Weighted sum of (d - c)^k over the list
         scalar weightedSum(const label k, const scalar c) const;

@@ -51,6 +51,7 @@ TEST(conservation, energyElasticFrictionless)
         vector(0, 0, -9.81)
     );
     fill(*cloud);
+    cloud->trackEnergy();
     cloud->step();
     auto energy = [&]()
     {

@@ -1,4 +1,5 @@
 #include "massLedger.H"
+#include "error.H"
 #include <cmath>
 
 namespace
@@ -113,4 +114,31 @@ bool Foam::dem::massLedger::balanced(const particleStore& p) const
         if (mInserted_[ph] != exactInDomain(p, ph) + mRemoved_[ph]) return false;
     }
     return true;
+}
+
+
+void Foam::dem::massLedger::setState
+(
+    const std::vector<label>& nInserted,
+    const std::vector<label>& nRemoved,
+    const std::vector<exactMass>& mInserted,
+    const std::vector<exactMass>& mRemoved,
+    const std::vector<event>& events
+)
+{
+    if
+    (
+        label(nInserted.size()) != nPhases_ || label(nRemoved.size()) != nPhases_
+     || label(mInserted.size()) != nPhases_ || label(mRemoved.size()) != nPhases_
+    )
+    {
+        FatalErrorInFunction
+            << "Ledger state for " << nInserted.size() << " phases, the ledger"
+            << " has " << nPhases_ << abort(FatalError);
+    }
+    nInserted_ = nInserted;
+    nRemoved_ = nRemoved;
+    mInserted_ = mInserted;
+    mRemoved_ = mRemoved;
+    events_ = events;
 }

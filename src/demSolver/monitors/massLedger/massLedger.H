@@ -90,6 +90,16 @@ public:
         //- Record the removal of particle i (call before removing it)
         void removed(const scalar time, const particleStore& p, const label i);
 
+        //- Replace the whole state (restart from a checkpoint)
+        void setState
+        (
+            const std::vector<label>& nInserted,
+            const std::vector<label>& nRemoved,
+            const std::vector<exactMass>& mInserted,
+            const std::vector<exactMass>& mRemoved,
+            const std::vector<event>& events
+        );
+
     // Access
 
         label nPhases() const { return nPhases_; }

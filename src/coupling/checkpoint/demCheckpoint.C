@@ -1,0 +1,727 @@
+#include "demCheckpoint.H"
+#include "h5Io.H"
+#include "OStringStream.H"
+#include "IStringStream.H"
+#include "OSspecific.H"
+#include "Time.H"
+#include "foamVersion.H"
+#include <cstdio>
+#include <fcntl.h>
+#include <unistd.h>
+#include <algorithm>
+#include <map>
+
+namespace
+{
+
+const char* const formatName = "dpmFoam DEM checkpoint";
+
+typedef std::int64_t i64;
+
+std::vector<i64> toI64(const std::vector<Foam::label>& v)
+{
+    return std::vector<i64>(v.begin(), v.end());
+}
+
+//- 128-bit fixed-point masses as (high, low) 64-bit words
+std::vector<i64> splitExact(const std::vector<Foam::dem::massLedger::exactMass>& m)
+{
+    std::vector<i64> w(2*m.size());
+    for (size_t i = 0; i < m.size(); ++i)
+    {
+        const unsigned __int128 u = static_cast<unsigned __int128>(m[i]);
+        w[2*i] = i64(std::uint64_t(u >> 64));
+        w[2*i + 1] = i64(std::uint64_t(u));
+    }
+    return w;
+}
+
+std::vector<Foam::dem::massLedger::exactMass> joinExact(const std::vector<i64>& w)
+{
+    std::vector<Foam::dem::massLedger::exactMass> m(w.size()/2);
+    for (size_t i = 0; i < m.size(); ++i)
+    {
+        const unsigned __int128 u =
+            (static_cast<unsigned __int128>(std::uint64_t(w[2*i])) << 64)
+          | std::uint64_t(w[2*i + 1]);
+        m[i] = static_cast<Foam::dem::massLedger::exactMass>(u);
+    }
+    return m;
+}
+
+void syncFile(const Foam::fileName& f)
+{
+    const int fd = ::open(f.c_str(), O_RDONLY);
+    if (fd >= 0)
+    {
+        ::fsync(fd);
+        ::close(fd);
+    }
+}
+
+} // End anonymous namespace
+
+
+std::string Foam::demCheckpoint::hash(const std::string& s)
+{
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (const unsigned char c : s)
+    {
+        h ^= c;
+        h *= 0x100000001b3ULL;
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+
+std::string Foam::demCheckpoint::toText(const dictionary& d)
+{
+    OStringStream os;
+    os.precision(17);
+    d.write(os, false);
+    return os.str();
+}
+
+
+Foam::fileName Foam::demCheckpoint::fileFor
+(
+    const fileName& dir,
+    const word& timeName
+)
+{
+    return dir/("demState_" + timeName + ".h5");
+}
+
+
+void Foam::demCheckpoint::write
+(
+    const fileName& file,
+    dem::demCloud& cloud,
+    const dem::massLedger* ledger,
+    const dictionary& demDict,
+    const scalar runTime,
+    const label timeIndex,
+    const word& timeName
+)
+{
+    cloud.prepareCheckpoint();
+    const dem::demCloud::engineState s = cloud.checkpointState();
+    const dem::particleStore& p = cloud.particles();
+    const dem::materialTable& mats = cloud.materials();
+    const label n = p.nOwned();
+
+    if (!file.path().empty() && !isDir(file.path())) mkDir(file.path());
+    const fileName tmp(file + ".tmp" + Foam::name(label(::getpid())));
+    {
+        h5Io::file h = h5Io::file::create(tmp);
+        const std::string dictText = toText(demDict);
+
+        // Root attributes (complete last)
+        h.attribute("/", "format", std::string(formatName));
+        h.attribute("/", "formatVersion", i64(formatVersion));
+        h.attribute
+        (
+            "/", "program",
+            std::string("dpmFoam on OpenFOAM ") + foamVersion::version
+          + " (api " + std::to_string(foamVersion::api) + ")"
+        );
+        h.attribute("/", "units", std::string("SI: m, s, kg, N, N m, rad/s"));
+        h.attribute("/", "time", s.time);
+        h.attribute("/", "runTime", runTime);
+        h.attribute("/", "timeIndex", i64(timeIndex));
+        h.attribute("/", "timeName", std::string(timeName));
+        h.attribute("/", "step", i64(s.step));
+        h.attribute("/", "deltaT", s.deltaT);
+        h.attribute("/", "skin", s.skin);
+        h.attribute("/", "nBuilds", i64(s.nBuilds));
+        h.attribute("/", "displacementBound", s.displacementBound);
+        h.attribute("/", "initialised", i64(s.initialised));
+        h.attribute("/", "nextId", i64(p.nextId()));
+        h.attribute("/", "nParticles", i64(n));
+        const vector& g = cloud.g();
+        h.attribute("/", "gravity", std::vector<double>{g.x(), g.y(), g.z()});
+        h.attribute("/", "demPropertiesHash", hash(dictText));
+        h.writeString("/demProperties", dictText);
+
+        // Phase table
+        h.createGroup("/phases");
+        {
+            std::vector<std::string> names;
+            std::vector<double> rho;
+            for (label ph = 0; ph < mats.nPhases(); ++ph)
+            {
+                names.push_back(mats.name(ph));
+                rho.push_back(mats.density(ph));
+            }
+            h.writeStrings("/phases/name", names);
+            h.write("/phases/density", rho, "kg/m^3");
+        }
+
+        // Particles, in store order
+        h.createGroup("/particles");
+        {
+            h.write("/particles/id", p.id(), n, 1);
+            h.write("/particles/x", &p.x()[0].x(), n, 3, "m");
+            h.write("/particles/U", &p.U()[0].x(), n, 3, "m/s");
+            h.write("/particles/omega", &p.omega()[0].x(), n, 3, "rad/s");
+            h.write("/particles/f", &p.f()[0].x(), n, 3, "N");
+            h.write("/particles/t", &p.t()[0].x(), n, 3, "N m");
+            h.write("/particles/d", p.d(), n, 1, "m");
+            std::vector<i64> ph(p.phase(), p.phase() + n);
+            h.write("/particles/phase", ph);
+        }
+
+        // Contact histories
+        h.createGroup("/contacts");
+        h.createGroup("/contacts/pair");
+        h.write("/contacts/pair/id", s.pairIds.data(), s.pairXi.size(), 2);
+        h.write("/contacts/pair/xi", s.pairXi, "m");
+        h.createGroup("/contacts/wall");
+        h.write("/contacts/wall/id", s.wallIds);
+        h.write("/contacts/wall/wall", toI64(s.wallIndex));
+        h.write("/contacts/wall/feature", toI64(s.wallFeature));
+        h.write("/contacts/wall/xi", s.wallXi, "m");
+
+        // Walls
+        h.createGroup("/walls");
+        {
+            std::vector<std::string> names;
+            std::vector<vector> disp;
+            for (const dem::wall& w : cloud.walls())
+            {
+                names.push_back(w.name());
+                disp.push_back(w.displacement());
+            }
+            h.writeStrings("/walls/name", names);
+            h.write("/walls/displacement", disp, "m");
+        }
+
+        // Functions: state dictionaries as text
+        h.createGroup("/functions");
+        {
+            std::vector<std::string> names;
+            for (const dem::cloudFunction& f : cloud.functions())
+            {
+                dictionary fd;
+                f.writeState(fd);
+                names.push_back(f.name());
+                h.writeString("/functions/" + f.name(), toText(fd));
+            }
+            h.writeStrings("/functions/names", names);
+        }
+
+        // Ledger
+        if (ledger)
+        {
+            h.createGroup("/ledger");
+            const label nPh = ledger->nPhases();
+            std::vector<i64> nIns(nPh), nRem(nPh);
+            std::vector<double> mIns(nPh), mRem(nPh);
+            std::vector<dem::massLedger::exactMass> eIns(nPh), eRem(nPh);
+            for (label ph = 0; ph < nPh; ++ph)
+            {
+                nIns[ph] = ledger->nInserted(ph);
+                nRem[ph] = ledger->nRemoved(ph);
+                mIns[ph] = ledger->massInserted(ph);
+                mRem[ph] = ledger->massRemoved(ph);
+                eIns[ph] = ledger->exactInserted(ph);
+                eRem[ph] = ledger->exactRemoved(ph);
+            }
+            h.write("/ledger/nInserted", nIns);
+            h.write("/ledger/nRemoved", nRem);
+            h.write("/ledger/massInserted", mIns, "kg");
+            h.write("/ledger/massRemoved", mRem, "kg");
+            const std::vector<i64> wi = splitExact(eIns), wr = splitExact(eRem);
+            h.write("/ledger/exactInserted", wi.data(), nPh, 2, "2^-100 kg");
+            h.write("/ledger/exactRemoved", wr.data(), nPh, 2, "2^-100 kg");
+            const std::vector<dem::massLedger::event>& ev = ledger->events();
+            std::vector<double> et(ev.size()), ed(ev.size()), em(ev.size());
+            std::vector<i64> eid(ev.size()), eph(ev.size());
+            for (size_t k = 0; k < ev.size(); ++k)
+            {
+                et[k] = ev[k].time;
+                eid[k] = ev[k].id;
+                eph[k] = ev[k].phase;
+                ed[k] = ev[k].d;
+                em[k] = ev[k].m;
+            }
+            h.createGroup("/ledger/events");
+            h.write("/ledger/events/time", et, "s");
+            h.write("/ledger/events/id", eid);
+            h.write("/ledger/events/phase", eph);
+            h.write("/ledger/events/d", ed, "m");
+            h.write("/ledger/events/m", em, "kg");
+        }
+
+        h.attribute("/", "complete", i64(1));
+        h.close();
+    }
+    syncFile(tmp);
+    if (std::rename(tmp.c_str(), file.c_str()) != 0)
+    {
+        FatalErrorInFunction
+            << "Cannot rename " << tmp << " to " << file << exit(FatalError);
+    }
+}
+
+
+Foam::demCheckpoint::data Foam::demCheckpoint::read(const fileName& file)
+{
+    data c;
+    c.file = file;
+    const h5Io::file h = h5Io::file::open(file);
+    auto bad = [&](const std::string& what)
+    {
+        FatalErrorInFunction
+            << "Checkpoint " << file << ": " << what.c_str() << exit(FatalError);
+    };
+    if (!h.hasAttr("/", "format") || h.attrString("/", "format") != formatName)
+    {
+        bad("not a dpmFoam DEM checkpoint (no format attribute)");
+    }
+    if (!h.hasAttr("/", "complete") || h.attrInt("/", "complete") != 1)
+    {
+        bad("incomplete (the write did not finish): truncated or corrupt");
+    }
+    if (h.attrInt("/", "formatVersion") != formatVersion)
+    {
+        bad("format version " + std::to_string(h.attrInt("/", "formatVersion"))
+          + ", this build reads " + std::to_string(formatVersion));
+    }
+    dem::demCloud::engineState& e = c.engine;
+    e.time = h.attrDouble("/", "time");
+    e.step = label(h.attrInt("/", "step"));
+    e.deltaT = h.attrDouble("/", "deltaT");
+    e.skin = h.attrDouble("/", "skin");
+    e.nBuilds = label(h.attrInt("/", "nBuilds"));
+    e.displacementBound = h.attrDouble("/", "displacementBound");
+    e.initialised = h.attrInt("/", "initialised") != 0;
+    c.runTime = h.attrDouble("/", "runTime");
+    c.timeIndex = label(h.attrInt("/", "timeIndex"));
+    c.timeName = h.attrString("/", "timeName");
+    c.nextId = h.attrInt("/", "nextId");
+    c.demPropertiesHash = h.attrString("/", "demPropertiesHash");
+    c.demProperties = h.readString("/demProperties");
+
+    c.phaseNames = h.readStrings("/phases/name");
+    c.phaseDensity = h.readDoubles("/phases/density", 1);
+
+    c.id = h.readInts("/particles/id", 1);
+    c.x = h.readVectors("/particles/x");
+    c.U = h.readVectors("/particles/U");
+    c.omega = h.readVectors("/particles/omega");
+    c.f = h.readVectors("/particles/f");
+    c.t = h.readVectors("/particles/t");
+    c.d = h.readDoubles("/particles/d", 1);
+    c.phase = h.readInts("/particles/phase", 1);
+    const size_t n = c.id.size();
+    if
+    (
+        label(n) != h.attrInt("/", "nParticles")
+     || c.x.size() != n || c.U.size() != n || c.omega.size() != n
+     || c.f.size() != n || c.t.size() != n || c.d.size() != n
+     || c.phase.size() != n
+    )
+    {
+        bad("particle datasets of different lengths (corrupt)");
+    }
+    for (const i64 ph : c.phase)
+    {
+        if (ph < 0 || ph >= i64(c.phaseNames.size())) bad("bad phase index (corrupt)");
+    }
+
+    e.pairIds = h.readInts("/contacts/pair/id", 2);
+    e.pairXi = h.readVectors("/contacts/pair/xi");
+    e.wallIds = h.readInts("/contacts/wall/id", 1);
+    const std::vector<i64> wi = h.readInts("/contacts/wall/wall", 1);
+    const std::vector<i64> wf = h.readInts("/contacts/wall/feature", 1);
+    e.wallIndex.assign(wi.begin(), wi.end());
+    e.wallFeature.assign(wf.begin(), wf.end());
+    e.wallXi = h.readVectors("/contacts/wall/xi");
+    if
+    (
+        e.pairIds.size() != 2*e.pairXi.size()
+     || e.wallIndex.size() != e.wallIds.size()
+     || e.wallFeature.size() != e.wallIds.size()
+     || e.wallXi.size() != e.wallIds.size()
+    )
+    {
+        bad("contact datasets of different lengths (corrupt)");
+    }
+
+    c.wallNames = h.readStrings("/walls/name");
+    c.wallDisplacement = h.readVectors("/walls/displacement");
+    if (c.wallNames.size() != c.wallDisplacement.size()) bad("wall datasets differ (corrupt)");
+
+    for (const std::string& fn : h.readStrings("/functions/names"))
+    {
+        c.functions.push_back({fn, h.readString("/functions/" + fn)});
+    }
+
+    c.hasLedger = h.exists("/ledger");
+    if (c.hasLedger)
+    {
+        const std::vector<i64> nIns = h.readInts("/ledger/nInserted", 1);
+        const std::vector<i64> nRem = h.readInts("/ledger/nRemoved", 1);
+        c.nInserted.assign(nIns.begin(), nIns.end());
+        c.nRemoved.assign(nRem.begin(), nRem.end());
+        c.mInserted = joinExact(h.readInts("/ledger/exactInserted", 2));
+        c.mRemoved = joinExact(h.readInts("/ledger/exactRemoved", 2));
+        const std::vector<double> et = h.readDoubles("/ledger/events/time", 1);
+        const std::vector<i64> eid = h.readInts("/ledger/events/id", 1);
+        const std::vector<i64> eph = h.readInts("/ledger/events/phase", 1);
+        const std::vector<double> ed = h.readDoubles("/ledger/events/d", 1);
+        const std::vector<double> em = h.readDoubles("/ledger/events/m", 1);
+        if
+        (
+            eid.size() != et.size() || eph.size() != et.size()
+         || ed.size() != et.size() || em.size() != et.size()
+        )
+        {
+            bad("ledger event datasets differ (corrupt)");
+        }
+        for (size_t k = 0; k < et.size(); ++k)
+        {
+            c.events.push_back({et[k], eid[k], label(eph[k]), ed[k], em[k]});
+        }
+    }
+    return c;
+}
+
+
+bool Foam::demCheckpoint::valid(const fileName& file, std::string& why)
+{
+    const bool old = FatalError.throwExceptions();
+    bool ok = true;
+    try
+    {
+        read(file);
+    }
+    catch (const Foam::error& err)
+    {
+        why = err.message();
+        ok = false;
+    }
+    FatalError.throwExceptions(old);
+    return ok;
+}
+
+
+std::vector<std::pair<Foam::scalar, Foam::fileName>>
+Foam::demCheckpoint::list(const fileName& dir)
+{
+    std::vector<std::pair<scalar, fileName>> files;
+    for (const fileName& f : readDir(dir, fileName::FILE, false))
+    {
+        const std::string s(f);
+        if (s.size() < 13 || s.compare(0, 9, "demState_") != 0) continue;
+        if (s.compare(s.size() - 3, 3, ".h5") != 0) continue;
+        scalar t = 0;
+        if (readScalar(s.substr(9, s.size() - 12), t))
+        {
+            files.push_back({t, dir/f});
+        }
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+
+Foam::fileName Foam::demCheckpoint::latestValid(const fileName& dir)
+{
+    const auto files = list(dir);
+    for (auto it = files.rbegin(); it != files.rend(); ++it)
+    {
+        std::string why;
+        if (valid(it->second, why))
+        {
+            return it->second;
+        }
+        WarningInFunction
+            << "Skipping checkpoint " << it->second << ": " << why.c_str()
+            << nl << "    Falling back to the previous complete checkpoint"
+            << endl;
+    }
+    return fileName::null;
+}
+
+
+void Foam::demCheckpoint::checkPhases
+(
+    const data& d,
+    const dem::materialTable& m
+)
+{
+    OStringStream fileList, caseList;
+    for (const std::string& s : d.phaseNames) fileList << ' ' << s.c_str();
+    for (label ph = 0; ph < m.nPhases(); ++ph) caseList << ' ' << m.name(ph);
+    const label nFile = label(d.phaseNames.size());
+    std::string what;
+    for (label ph = 0; ph < max(nFile, m.nPhases()) && what.empty(); ++ph)
+    {
+        if (ph >= nFile)
+        {
+            what = "phase " + std::to_string(ph) + " '" + m.name(ph)
+                + "' of the case is not in the file";
+        }
+        else if (ph >= m.nPhases())
+        {
+            what = "phase " + std::to_string(ph) + " '" + d.phaseNames[ph]
+                + "' of the file is not in the case";
+        }
+        else if (d.phaseNames[ph] != m.name(ph))
+        {
+            what = "phase " + std::to_string(ph) + " is '" + d.phaseNames[ph]
+                + "' in the file and '" + m.name(ph) + "' in the case";
+        }
+        else if (d.phaseDensity[ph] != m.density(ph))
+        {
+            OStringStream os;
+            os.precision(17);
+            os  << "phase '" << m.name(ph).c_str() << "' has density "
+                << d.phaseDensity[ph] << " in the file and " << m.density(ph)
+                << " in the case";
+            what = os.str();
+        }
+    }
+    if (!what.empty())
+    {
+        FatalErrorInFunction
+            << "Checkpoint " << d.file << " does not match the case's phases: "
+            << what.c_str() << nl
+            << "    phases of the file: (" << fileList.str().c_str() << " )" << nl
+            << "    phases of the case: (" << caseList.str().c_str() << " )" << nl
+            << "    (use initialPacking to start another case from it)"
+            << exit(FatalError);
+    }
+}
+
+
+void Foam::demCheckpoint::addParticles(const data& d, dem::demCloud& cloud)
+{
+    checkPhases(d, cloud.materials());
+    dem::particleStore& p = cloud.particles();
+    if (p.size() != 0)
+    {
+        FatalErrorInFunction
+            << "Restart from " << d.file << " into a cloud that already has "
+            << p.size() << " particles" << exit(FatalError);
+    }
+    const dem::materialTable& m = cloud.materials();
+    for (label i = 0; i < d.size(); ++i)
+    {
+        const label ph = label(d.phase[i]);
+        const label k = p.addWithId
+        (
+            d.x[i], d.U[i], d.omega[i], d.d[i], ph, m.density(ph), d.id[i]
+        );
+        p.f()[k] = d.f[i];
+        p.t()[k] = d.t[i];
+    }
+    p.setNextId(d.nextId);
+    cloud.invalidateLists();
+}
+
+
+void Foam::demCheckpoint::restore
+(
+    const data& d,
+    dem::demCloud& cloud,
+    dem::massLedger* ledger
+)
+{
+    if (cloud.particles().nOwned() != d.size())
+    {
+        FatalErrorInFunction
+            << "Restore from " << d.file << ": the cloud has "
+            << cloud.particles().nOwned() << " particles, the file "
+            << d.size() << " (call addParticles first)" << exit(FatalError);
+    }
+
+    // Walls by name; histories of walls the case does not have are dropped
+    std::map<std::string, label> wallOf;
+    forAll(cloud.walls(), wi) wallOf[cloud.walls()[wi].name()] = wi;
+    std::vector<label> newIndex(d.wallNames.size(), -1);
+    for (size_t k = 0; k < d.wallNames.size(); ++k)
+    {
+        auto it = wallOf.find(d.wallNames[k]);
+        if (it == wallOf.end())
+        {
+            WarningInFunction
+                << "Wall " << d.wallNames[k].c_str() << " of " << d.file
+                << " is not in the case: its state is dropped" << endl;
+            continue;
+        }
+        newIndex[k] = it->second;
+        cloud.walls()[it->second].setDisplacement(d.wallDisplacement[k]);
+    }
+    dem::demCloud::engineState e = d.engine;
+    {
+        dem::demCloud::engineState w(e);
+        w.wallIds.clear();
+        w.wallIndex.clear();
+        w.wallFeature.clear();
+        w.wallXi.clear();
+        for (size_t k = 0; k < e.wallIds.size(); ++k)
+        {
+            const label wi = e.wallIndex[k];
+            if (wi < 0 || wi >= label(newIndex.size()) || newIndex[wi] < 0) continue;
+            w.wallIds.push_back(e.wallIds[k]);
+            w.wallIndex.push_back(newIndex[wi]);
+            w.wallFeature.push_back(e.wallFeature[k]);
+            w.wallXi.push_back(e.wallXi[k]);
+        }
+        e = w;
+    }
+    cloud.restoreCheckpoint(e);
+
+    for (dem::cloudFunction& f : cloud.functions())
+    {
+        bool found = false;
+        for (const auto& fs : d.functions)
+        {
+            if (fs.first != f.name()) continue;
+            found = true;
+            IStringStream is(fs.second);
+            const dictionary fd(is);
+            f.readState(fd);
+        }
+        if (!found)
+        {
+            WarningInFunction
+                << "No state of function " << f.name() << " in " << d.file
+                << ": it restarts from its beginning" << endl;
+        }
+    }
+
+    if (ledger && d.hasLedger)
+    {
+        ledger->setState(d.nInserted, d.nRemoved, d.mInserted, d.mRemoved, d.events);
+    }
+}
+
+
+void Foam::demCheckpoint::restart
+(
+    const fileName& file,
+    dem::demCloud& cloud,
+    dem::massLedger* ledger
+)
+{
+    const data d = read(file);
+    addParticles(d, cloud);
+    restore(d, cloud, ledger);
+}
+
+
+Foam::label Foam::demCheckpoint::addPacking
+(
+    const dictionary& dict,
+    dem::demCloud& cloud
+)
+{
+    const fileName file(dict.get<fileName>("file").expand());
+    const data d = read(file);
+    const vector offset(dict.getOrDefault<vector>("offset", Zero));
+    const dem::materialTable& m = cloud.materials();
+    wordList take;
+    const bool select = dict.readIfPresent("phases", take);
+
+    // Map the file's phases to the case's by name
+    std::vector<label> map(d.phaseNames.size(), -1);
+    std::vector<bool> used(d.phaseNames.size(), false);
+    for (const i64 ph : d.phase) used[ph] = true;
+    for (size_t k = 0; k < d.phaseNames.size(); ++k)
+    {
+        if (select && !take.found(word(d.phaseNames[k]))) continue;
+        for (label ph = 0; ph < m.nPhases(); ++ph)
+        {
+            if (m.name(ph) == d.phaseNames[k]) map[k] = ph;
+        }
+        if (map[k] < 0 && used[k])
+        {
+            OStringStream caseList;
+            for (label ph = 0; ph < m.nPhases(); ++ph) caseList << ' ' << m.name(ph);
+            FatalIOErrorInFunction(dict)
+                << "Packing " << file << " has particles of phase '"
+                << d.phaseNames[k].c_str() << "', which the case does not "
+                << "define; the case's phases: (" << caseList.str().c_str()
+                << " )" << nl << "    (select phases with 'phases (...)')"
+                << exit(FatalIOError);
+        }
+        if (map[k] >= 0 && d.phaseDensity[k] != m.density(map[k]))
+        {
+            WarningInFunction
+                << "Phase " << m.name(map[k]) << " has density "
+                << d.phaseDensity[k] << " in " << file << " and "
+                << m.density(map[k]) << " in the case (the case's is used)"
+                << endl;
+        }
+    }
+    for (const word& w : take)
+    {
+        if (std::find(d.phaseNames.begin(), d.phaseNames.end(), w) == d.phaseNames.end())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Phase " << w << " selected in 'phases' is not in " << file
+                << exit(FatalIOError);
+        }
+    }
+    label nAdded = 0;
+    for (label i = 0; i < d.size(); ++i)
+    {
+        const label ph = map[d.phase[i]];
+        if (ph < 0) continue;
+        cloud.addParticle(d.x[i] + offset, d.U[i], d.d[i], ph, d.omega[i]);
+        ++nAdded;
+    }
+    Info<< "initialPacking: " << nAdded << " particles from " << file
+        << " (t = " << d.engine.time << " s)" << endl;
+    return nAdded;
+}
+
+
+Foam::fileName Foam::demCheckpoint::selectStart(Time& runTime)
+{
+    const fileName dir = runTime.path()/"checkpoints";
+    if (!isDir(dir)) return fileName::null;
+    const word startFrom =
+        runTime.controlDict().getOrDefault<word>("startFrom", "latestTime");
+    fileName file;
+    if (startFrom == "latestTime")
+    {
+        file = latestValid(dir);
+        if (file.empty())
+        {
+            if (!list(dir).empty())
+            {
+                WarningInFunction
+                    << "No complete checkpoint in " << dir << ": the run "
+                    << "starts from time " << runTime.timeName() << endl;
+            }
+            return file;
+        }
+    }
+    else
+    {
+        file = fileFor(dir, runTime.timeName());
+        if (!isFile(file)) return fileName::null;
+        // FatalError if it is truncated or corrupt: the user chose it
+        read(file);
+    }
+    const h5Io::file h = h5Io::file::open(file);
+    const scalar t = h.attrDouble("/", "runTime");
+    const label index = label(h.attrInt("/", "timeIndex"));
+    if (mag(t - runTime.value()) > 1e-9*max(scalar(1), mag(t)))
+    {
+        WarningInFunction
+            << "Restarting from checkpoint " << file << " at time " << t
+            << ", not the start time " << runTime.timeName()
+            << " of the time directories" << endl;
+    }
+    runTime.setTime(t, index);
+    Info<< "Restart from checkpoint " << file << nl << endl;
+    return file;
+}

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Read a dpmFoam DEM checkpoint (HDF5, see doc/fileFormats.md).
+
+    from demCheckpoint import load
+    c = load("checkpoints/demState_0.5.h5")   # dict of numpy arrays
+    c["particles"]["x"], c["phases"]["name"], c["attrs"]["time"]
+
+CLI:  demCheckpoint.py FILE [--verify]   prints a summary
+"""
+import sys
+import numpy as np
+import h5py
+
+_PHI = np.uint64(0x9E3779B97F4A7C15)
+
+
+def _mix(z):
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    return z ^ (z >> np.uint64(31))
+
+
+def checksum(raw):
+    """Order-independent checksum of bytes (see h5Io.H)."""
+    b = bytes(raw)
+    b += b"\0" * ((-len(b)) % 8)
+    w = np.frombuffer(b, dtype="<u8")
+    k = np.arange(1, len(w) + 1, dtype=np.uint64)
+    with np.errstate(over="ignore"):
+        return int(np.sum(_mix(w + _PHI * k), dtype=np.uint64))
+
+
+def _read(ds, verify):
+    v = ds[()]
+    if verify and "checksum" in ds.attrs:
+        raw = v if isinstance(v, bytes) else np.ascontiguousarray(v).tobytes()
+        if isinstance(v, bytes):
+            raw = v.rstrip(b"\0")
+        want = int(np.int64(ds.attrs["checksum"]).view(np.uint64))
+        if checksum(raw) != want:
+            raise ValueError("%s: checksum mismatch (corrupt)" % ds.name)
+    if isinstance(v, bytes):
+        return v.rstrip(b"\0").decode()
+    if v.dtype.kind == "S":
+        return [s.decode() for s in v]
+    return v
+
+
+def load(path, verify=False):
+    """Return the checkpoint as nested dicts of numpy arrays/strings."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        if f.attrs.get("complete", 0) != 1:
+            raise ValueError("%s: incomplete checkpoint" % path)
+        out["attrs"] = {k: (v.decode() if isinstance(v, bytes) else v)
+                        for k, v in f.attrs.items()}
+
+        def walk(g):
+            d = {}
+            for k, v in g.items():
+                d[k] = walk(v) if isinstance(v, h5py.Group) else _read(v, verify)
+            return d
+        out.update(walk(f))
+    return out
+
+
+def main(argv):
+    if not argv or argv[0] in ("-h", "--help"):
+        print(__doc__)
+        return 0
+    c = load(argv[0], verify="--verify" in argv)
+    a = c["attrs"]
+    p = c["particles"]
+    print("%s: t = %g s, step %d, dt = %g s, %d particles"
+          % (argv[0], a["time"], a["step"], a["deltaT"], len(p["id"])))
+    names = c["phases"]["name"]
+    for i, n in enumerate(names):
+        sel = p["phase"] == i
+        d = p["d"][sel]
+        print("  phase %-10s rho %g: %d particles%s" % (
+            n, c["phases"]["density"][i], sel.sum(),
+            ", d %.4g..%.4g m" % (d.min(), d.max()) if len(d) else ""))
+    print("  contacts: %d pair, %d wall histories"
+          % (len(c["contacts"]["pair"]["xi"]), len(c["contacts"]["wall"]["xi"])))
+    print("  walls:", ", ".join(c["walls"]["name"]))
+    print("  functions:", ", ".join(c["functions"]["names"]))
+    if "ledger" in c:
+        print("  ledger: inserted", list(c["ledger"]["nInserted"]),
+              "removed", list(c["ledger"]["nRemoved"]),
+              "events", len(c["ledger"]["events"]["id"]))
+    print("  demProperties hash", a["demPropertiesHash"], "|", a["program"])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
