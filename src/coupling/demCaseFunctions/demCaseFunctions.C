@@ -169,6 +169,9 @@ void Foam::demCaseFunctions::readState()
 
 void Foam::demCaseFunctions::writeState() const
 {
+    // Full precision: dictionary::add and the file both format scalars at
+    // the default precision, and a restart must be exact
+    const unsigned prec = IOstream::defaultPrecision(17);
     const Time& runTime = mesh_.time();
     IOdictionary state
     (
@@ -199,6 +202,7 @@ void Foam::demCaseFunctions::writeState() const
         IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED,
         true
     );
+    IOstream::defaultPrecision(prec);
 }
 
 

@@ -163,10 +163,9 @@ std::string errorOf(const std::function<void()>& f)
 } // End anonymous namespace
 
 
-// KNOWN FAILURE (disabled): A and B stay bitwise equal for ~115 steps
-// after the restart, then a floor-contact force differs (histories, pair
-// lists, order, U, omega, t all compared equal before that step). Under
-// investigation; the short-horizon test below is enabled.
+// Bitwise restart: a run interrupted at step k and restarted from its
+// checkpoint ends with the same particles, bit for bit, as the
+// uninterrupted run.
 void bitwiseRestart(const label k, const label N)
 {
     const fileName dir = tempDir();
@@ -202,7 +201,7 @@ void bitwiseRestart(const label k, const label N)
     EXPECT_GT(A.cloud->nBuilds(), s.nBuilds) << "no rebuild after the restart";
 }
 
-TEST(checkpoint, DISABLED_bitwiseRestart)
+TEST(checkpoint, bitwiseRestart)
 {
     bitwiseRestart(1500, 3500);
 }
@@ -265,12 +264,15 @@ TEST(checkpoint, roundTripOfEveryField)
     EXPECT_EQ(d.phaseDensity[0], 2500);
     EXPECT_EQ(d.demPropertiesHash, demCheckpoint::hash(demCheckpoint::toText(dictFrom(caseDict()))));
 
-    // Function states: the text is the writeState dictionary
+    // Function states: the text is the writeState dictionary, at full
+    // precision (the inserted mass and next diameter must round-trip)
     ASSERT_EQ(d.functions.size(), 1u);
     EXPECT_EQ(d.functions[0].first, "feed");
     {
+        const unsigned prec = IOstream::defaultPrecision(17);
         dictionary fd;
         A.cloud->functions()[0].writeState(fd);
+        IOstream::defaultPrecision(prec);
         EXPECT_EQ(d.functions[0].second, demCheckpoint::toText(fd));
     }
 
