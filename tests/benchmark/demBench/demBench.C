@@ -31,6 +31,7 @@ Usage
 #include "clockTime.H"
 #include "mathematicalConstants.H"
 #include "OSspecific.H"
+#include <ctime>
 #include <fstream>
 #include <random>
 #include <unistd.h>
@@ -229,15 +230,18 @@ int main(int argc, char* argv[])
     const double bytes = (rssBytes() - rss0)/n;
     const label builds0 = cloud->search().nBuilds();
     clockTime clock;
+    const std::clock_t cpu0 = std::clock();
     for (label s = 0; s < steps; ++s) cloud->step();
     const scalar wall = clock.elapsedTime();
+    const scalar cpu = scalar(std::clock() - cpu0)/CLOCKS_PER_SEC;
 
     Info<< "demBench: bed " << bed << ", " << n << " particles, "
         << steps << " steps, dt " << cloud->deltaT() << " s, "
         << scalar(cloud->search().nPairs())/n << " listed pairs per particle, "
         << cloud->search().nBuilds() - builds0 << " list builds, "
         << cloud->search().nLevels() << " levels" << nl
-        << "demBench: " << scalar(n)*steps/wall << " particle-steps/s, "
+        << "demBench: " << scalar(n)*steps/wall << " particle-steps/s "
+        << "(wall clock; " << scalar(n)*steps/cpu << " per CPU second), "
         << bytes << " bytes per particle (resident), wall " << wall << " s"
         << endl;
     return 0;

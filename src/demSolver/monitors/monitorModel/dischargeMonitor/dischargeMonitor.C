@@ -197,3 +197,25 @@ void Foam::dem::dischargeMonitor::postStep(demCloud& cloud)
         write(cloud);
     }
 }
+
+
+void Foam::dem::dischargeMonitor::writeState(dictionary& dict) const
+{
+    dict.add("started", started_);
+    dict.add("M0", M0_);
+    dict.add("M0fines", M0fines_);
+    dict.add("firstEvent", label(firstEvent_));
+    dict.add("lastWrite", lastWrite_);
+}
+
+
+void Foam::dem::dischargeMonitor::readState(const dictionary& dict)
+{
+    // A state written before the monitor kept one: keep the defaults
+    if (!dict.found("started")) return;
+    started_ = dict.get<bool>("started");
+    M0_ = dict.get<scalar>("M0");
+    M0fines_ = dict.get<scalar>("M0fines");
+    firstEvent_ = size_t(dict.get<label>("firstEvent"));
+    lastWrite_ = dict.get<scalar>("lastWrite");
+}

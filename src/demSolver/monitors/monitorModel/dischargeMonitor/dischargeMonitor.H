@@ -129,6 +129,10 @@ public:
     std::vector<samplePoint> segregation() const;
 
     bool started() const { return started_; }
+
+    //- The opening state (restart): started, initial masses, first event
+    void writeState(dictionary& dict) const override;
+    void readState(const dictionary& dict) override;
     scalar initialMass() const { return M0_; }
 
     virtual void postStep(demCloud& cloud);
