@@ -103,11 +103,18 @@ def main():
 
     total = mdis[-1] + mdom[-1]
     sel = (mdis >= 0.2*total) & (mdis <= 0.8*total)
+    upper = 80
+    if mdis[-1] < 0.8*total and mdis[-1] >= 0.5*total:
+        # The run ended before 80 %: fit what there is above 20 %
+        upper = int(100*mdis[-1]/total)
+        lines.append("run ended at %d %% discharged: fit over 20-%d %%"
+                     % (upper, upper))
     if np.count_nonzero(sel) >= 3:
         rate, c0 = np.polyfit(t[sel], mdis[sel], 1)
         ax.plot(t[sel], 1e3*(rate*t[sel] + c0), "k--",
-                label="fit 20-80 %%: %.3g g/s" % (1e3*rate))
-        lines.append("steady discharge rate (20-80 %% fit): %.6g kg/s" % rate)
+                label="fit 20-%d %%: %.3g g/s" % (upper, 1e3*rate))
+        lines.append("steady discharge rate (20-%d %% fit): %.6g kg/s"
+                     % (upper, rate))
         summary["rate"] = rate
         if a.D0 and a.d:
             open_time = a.openTime if a.openTime is not None else t[0]

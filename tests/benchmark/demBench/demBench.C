@@ -16,8 +16,9 @@ Description
     Beds:
       mono    d = 0.68 mm, particles on a simple-cubic lattice at contact
               (about six contacts each), relaxed under gravity until at rest
-      poly10  d uniform by number in [0.2, 2.0] mm, poured at random into
-              the box and settled
+      poly10  d uniform by number in [0.2, 2.0] mm, placed at random
+              (solids fraction 0.3, largest first) and compacted by
+              gravity until at rest
       hopper  the mono bed inside the 6 cm hopper STL of hopperMonodisperse
               (triangulated walls), poured and settled
 
@@ -132,7 +133,8 @@ int main(int argc, char* argv[])
     }
     else if (bed == "poly10")
     {
-        // Random sequential addition in a tall box (solids fraction ~0.3)
+        // Random sequential addition in a cube (solids fraction 0.3),
+        // largest first, then compacted by gravity
         const scalar dMin = 0.2e-3, dMax = 2.0e-3, dMean = 1.1e-3;
         std::vector<scalar> ds(n);
         scalar vol = 0;
@@ -142,10 +144,10 @@ int main(int argc, char* argv[])
             vol += constant::mathematical::pi/6*d*d*d;
         }
         std::sort(ds.rbegin(), ds.rend());
-        const scalar L = std::cbrt(vol/0.3/3);
+        const scalar L = std::cbrt(vol/0.3);
         IStringStream is(physics(0.3*dMean, boxWalls(L, L)));
         cloud.reset(new dem::demCloud(dictionary(is), vector(0, 0, -9.81)));
-        const scalar H = 3*L;
+        const scalar H = L;
         // Grid of cells of dMax for the overlap check
         const label nc = label(L/dMax) + 1, ncz = label(H/dMax) + 1;
         std::vector<std::vector<label>> cells(nc*nc*ncz);
