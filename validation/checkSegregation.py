@@ -3,8 +3,9 @@
 
 Reads the segregation tables of the mixed and layered runs and checks the
 shapes the reference study reports:
-  mixed:   |gamma_f^N - 1| <= 0.25 for gamma_bar < 0.7; the last sample
-           above 1 (the fines come out last);
+  mixed:   "near 1 for most of the discharge": at least 60 % of the
+           samples within 0.2 of 1; "rising at the end": the last sample
+           above 1.2 and above the median;
   layered: gamma_f^N < 0.2 in the first sample (the coarse core drains
            first); a maximum above 1 after gamma_bar 0.3; the last sample
            below that maximum (falling at the end).
@@ -35,12 +36,13 @@ def main():
         sys.exit(__doc__)
     mixed, layered = load(sys.argv[1]), load(sys.argv[2])
     checks = []
-    early = mixed[:, 0] < 0.7
-    dev = np.abs(mixed[early, 1] - 1).max()
-    checks.append(("mixed: max |gamma_f^N - 1| for gamma_bar < 0.7 = %.3f "
-                   "<= 0.25" % dev, dev <= 0.25))
-    checks.append(("mixed: last sample %.3f > 1" % mixed[-1, 1],
-                   mixed[-1, 1] > 1))
+    near = np.mean(np.abs(mixed[:, 1] - 1) <= 0.2)
+    checks.append(("mixed: %.0f %% of the samples within 0.2 of 1 (>= 60 %%)"
+                   % (100*near), near >= 0.6))
+    med = np.median(mixed[:, 1])
+    checks.append(("mixed: last sample %.3f > 1.2 and > the median %.3f"
+                   % (mixed[-1, 1], med),
+                   mixed[-1, 1] > 1.2 and mixed[-1, 1] > med))
     checks.append(("layered: first sample %.3f < 0.2" % layered[0, 1],
                    layered[0, 1] < 0.2))
     late = layered[:, 0] > 0.3
