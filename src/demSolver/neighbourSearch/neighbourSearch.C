@@ -140,6 +140,22 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
 }
 
 
+namespace
+{
+// Spread the low 21 bits of v to every third bit
+std::uint64_t spread3(std::uint64_t v)
+{
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+}
+}
+
+
 Foam::labelList Foam::dem::neighbourSearch::localityOrder
 (
     const particleStore& p
@@ -155,8 +171,15 @@ Foam::labelList Foam::dem::neighbourSearch::localityOrder
     for (label i = 0; i < n; ++i) lo = min(lo, x[i]);
     for (label i = 0; i < n; ++i)
     {
+        // Morton (Z-order) key of the cell: a space-filling curve
         const vector rel = (x[i] - lo)/h;
-        k[i] = {key(0, label(rel.x()), label(rel.y()), label(rel.z())), i};
+        k[i] =
+        {
+            spread3(std::uint64_t(rel.x()))
+          | spread3(std::uint64_t(rel.y())) << 1
+          | spread3(std::uint64_t(rel.z())) << 2,
+            i
+        };
     }
     std::sort(k.begin(), k.end());
     labelList order(n);

@@ -5,6 +5,7 @@
 #include "neighbourSearch.H"
 #include <random>
 #include <set>
+#include <algorithm>
 
 using namespace demTest;
 
@@ -62,4 +63,42 @@ TEST(neighbourSearch, rebuildCriterionHalfSkin)
     EXPECT_FALSE(ns.needsRebuild(p));
     p.x()[0].x() += 0.02e-4;
     EXPECT_TRUE(ns.needsRebuild(p));
+}
+
+
+TEST(neighbourSearch, localityOrderIsAPermutationAlongACurve)
+{
+    // Particles added in random order on a 16^3 lattice: the Morton order
+    // is a permutation and puts consecutive particles next to each other
+    dem::particleStore p;
+    std::vector<label> cells(4096);
+    for (label i = 0; i < 4096; ++i) cells[i] = i;
+    std::shuffle(cells.begin(), cells.end(), std::mt19937_64(5));
+    for (const label c : cells)
+    {
+        p.add
+        (
+            1e-3*vector(c % 16, (c/16) % 16, c/256), Zero, Zero, 0.9e-3, 0, 2500
+        );
+    }
+    dem::neighbourSearch ns(1e-4);
+    const labelList order(ns.localityOrder(p));
+    std::vector<bool> seen(p.size(), false);
+    for (const label i : order) seen[i] = true;
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), true), p.size());
+
+    auto meanStep = [&](const labelList& o)
+    {
+        double s = 0;
+        for (label k = 1; k < o.size(); ++k)
+        {
+            s += mag(p.x()[o[k]] - p.x()[o[k - 1]]);
+        }
+        return s/(o.size() - 1);
+    };
+    labelList identity(p.size());
+    for (label i = 0; i < p.size(); ++i) identity[i] = i;
+    // Z-order on a full lattice: mean step a few spacings; random ~8 mm
+    EXPECT_LT(meanStep(order), 2.5e-3);
+    EXPECT_GT(meanStep(identity), 5e-3);
 }
