@@ -17,7 +17,7 @@ Description
       mono    d = 0.68 mm, particles on a simple-cubic lattice at contact
               (about six contacts each), relaxed under gravity until at rest
       poly10  d uniform by number in [0.2, 2.0] mm, placed at random
-              (solids fraction 0.3, largest first) and compacted by
+              (solids fraction 0.4, largest first) and compacted by
               gravity until at rest
       hopper  the mono bed inside the 6 cm hopper STL of hopperMonodisperse
               (triangulated walls), poured and settled
@@ -85,7 +85,9 @@ void settle(dem::demCloud& cloud, const scalar dRef, const scalar maxTime)
         cloud.step();
         if (++s % 500 == 0 && cloud.kineticEnergy()/p.size() < eRef) break;
     }
-    Info<< "demBench: settled at t = " << cloud.time() << " s, KE/N "
+    Info<< "demBench: settled at t = " << cloud.time() << " s ("
+        << (cloud.time() >= maxTime ? "time limit" : "at rest") << ")"
+        << ", max overlap/d " << cloud.maxOverlapRatio() << ", KE/N "
         << cloud.kineticEnergy()/p.size() << " J" << endl;
 }
 
@@ -133,7 +135,7 @@ int main(int argc, char* argv[])
     }
     else if (bed == "poly10")
     {
-        // Random sequential addition in a cube (solids fraction 0.3),
+        // Random sequential addition in a cube (solids fraction 0.4),
         // largest first, then compacted by gravity
         const scalar dMin = 0.2e-3, dMax = 2.0e-3, dMean = 1.1e-3;
         std::vector<scalar> ds(n);
@@ -144,7 +146,7 @@ int main(int argc, char* argv[])
             vol += constant::mathematical::pi/6*d*d*d;
         }
         std::sort(ds.rbegin(), ds.rend());
-        const scalar L = std::cbrt(vol/0.3);
+        const scalar L = std::cbrt(vol/0.4);
         IStringStream is(physics(0.3*dMean, boxWalls(L, L)));
         cloud.reset(new dem::demCloud(dictionary(is), vector(0, 0, -9.81)));
         const scalar H = L;
@@ -184,7 +186,7 @@ int main(int argc, char* argv[])
             }
         }
         n = cloud->particles().size();
-        settle(*cloud, dMean, 0.5);
+        settle(*cloud, dMean, 0.1);
     }
     else if (bed == "hopper")
     {
