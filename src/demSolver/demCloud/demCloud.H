@@ -27,7 +27,9 @@ Description
 
     Tangential histories belong to contacts: pair histories are keyed by
     the two global ids and carried across neighbour-list rebuilds and
-    particle reordering; wall histories are keyed by (id, wall, feature).
+    particle reordering; wall histories are keyed by (id, wall, feature),
+    and a contact moving from one feature of a wall to the next (rolling
+    across an edge of a triangulated wall) keeps its history.
 
 Usage
     \table

@@ -353,6 +353,11 @@ void Foam::dem::demCloud::wallForces()
                 }
                 else if (indexed)
                 {
+                    // The same feature; else, when the sphere touches this
+                    // wall at one feature now and touched it at one before
+                    // (rolling from a face across an edge onto the next
+                    // face), the contact continues with its history
+                    label same = -1, onWall = -1, nOnWall = 0;
                     for
                     (
                         label k = wallHistStart_[i];
@@ -360,11 +365,17 @@ void Foam::dem::demCloud::wallForces()
                         ++k
                     )
                     {
-                        if (wallHist_[k].key == key)
+                        if (wallHist_[k].key == key) same = k;
+                        if ((wallHist_[k].key.b >> 40) == wi)
                         {
-                            xi = wallHist_[k].xi;
-                            break;
+                            onWall = k;
+                            ++nOnWall;
                         }
+                    }
+                    if (same >= 0) xi = wallHist_[same].xi;
+                    else if (nOnWall == 1 && hits.size() == 1)
+                    {
+                        xi = wallHist_[onWall].xi;
                     }
                 }
 
@@ -382,9 +393,9 @@ void Foam::dem::demCloud::wallForces()
                 }
                 maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/d[i]);
                 if (trackEnergy_)
-        {
-            elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
-        }
+                {
+                    elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+                }
             }
         }
     }

@@ -119,3 +119,49 @@ TEST(triangulatedWall, sharedEdgeAndVertexGiveOneContact)
     EXPECT_NEAR(restingForce(stlWall, dir, 0.004, -0.004), ref, 1e-9*ref);
     rmDir(dir);
 }
+
+
+// A sphere rolling without slip down an incline holds its friction force
+// in the tangential spring; rolling across the shared edges of the STL
+// square it must keep that history, so its path equals the plane's
+TEST(triangulatedWall, rollingAcrossSharedEdgesKeepsHistory)
+{
+    const fileName dir = writeSquareStl(0.01);
+    const double th = 20*constant::mathematical::pi/180;
+    const vector g(9.81*std::sin(th), 0, -9.81*std::cos(th));
+    auto path = [&](const std::string& walls)
+    {
+        auto cloud = makeCloud
+        (
+            materials("linearSpringDashpot", 0.5, 0.5) + walls, g, dir
+        );
+        const double d = 1e-3;
+        const double m = 2500*constant::mathematical::pi*d*d*d/6;
+        cloud->addParticle
+        (
+            vector(-0.004, 0.0015, 0.5*d - m*9.81*std::cos(th)/1000), Zero, d, 0
+        );
+        std::vector<vector> xs;
+        while (cloud->particles().x()[0].x() < 0.004 && cloud->time() < 0.2)
+        {
+            cloud->step();
+            xs.push_back(cloud->particles().x()[0]);
+        }
+        return xs;
+    };
+    const std::vector<vector> plane = path(floorWall);
+    const std::vector<vector> stl = path
+    (
+        " walls { square { type triSurface; file \"square.stl\";"
+        " material steel; } }"
+    );
+    ASSERT_GT(plane.back().x(), 0.003);
+    ASSERT_EQ(plane.size(), stl.size());
+    double err = 0;
+    for (size_t k = 0; k < plane.size(); ++k)
+    {
+        err = max(err, mag(plane[k] - stl[k]));
+    }
+    EXPECT_LT(err, 1e-12);
+    rmDir(dir);
+}
