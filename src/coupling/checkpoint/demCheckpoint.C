@@ -204,14 +204,8 @@ void Foam::demCheckpoint::write
             std::vector<std::string> names;
             for (const dem::cloudFunction& f : cloud.functions())
             {
-                // dictionary::add formats scalars at the default
-                // precision: full precision for an exact restart
-                const unsigned prec = IOstream::defaultPrecision(17);
-                dictionary fd;
-                f.writeState(fd);
-                IOstream::defaultPrecision(prec);
                 names.push_back(f.name());
-                h.writeString("/functions/" + f.name(), toText(fd));
+                h.writeString("/functions/" + f.name(), toText(f.state()));
             }
             h.writeStrings("/functions/names", names);
         }

@@ -169,8 +169,7 @@ void Foam::demCaseFunctions::readState()
 
 void Foam::demCaseFunctions::writeState() const
 {
-    // Full precision: dictionary::add and the file both format scalars at
-    // the default precision, and a restart must be exact
+    // The file too is written at full precision: a restart is exact
     const unsigned prec = IOstream::defaultPrecision(17);
     const Time& runTime = mesh_.time();
     IOdictionary state
@@ -191,8 +190,7 @@ void Foam::demCaseFunctions::writeState() const
     dictionary funcs;
     for (const dem::cloudFunction& f : cloud_.functions())
     {
-        dictionary fd;
-        f.writeState(fd);
+        const dictionary fd(f.state());
         if (!fd.empty()) funcs.add(f.name(), fd);
     }
     state.add("functions", funcs);

@@ -19,6 +19,7 @@ SourceFiles
 #define dem_cloudFunction_H
 
 #include "dictionary.H"
+#include "IOstream.H"
 
 namespace Foam
 {
@@ -50,6 +51,17 @@ public:
 
     //- Restore the state written by writeState
     virtual void readState(const dictionary&) {}
+
+    //- The writeState dictionary at full precision: dictionary::add
+    //- formats scalars at the default precision, and a restart is exact
+    dictionary state() const
+    {
+        const unsigned prec = IOstream::defaultPrecision(17);
+        dictionary d;
+        writeState(d);
+        IOstream::defaultPrecision(prec);
+        return d;
+    }
 };
 
 } // End namespace dem

@@ -13,7 +13,7 @@ Foam::dem::neighbourSearch::neighbourSearch(const scalar skin)
 
 std::uint64_t Foam::dem::neighbourSearch::key
 (
-    const label l, const label i, const label j, const label k
+    const label i, const label j, const label k
 ) const
 {
     // 21 bits per direction: unique for up to 2e6 cells per direction
@@ -87,7 +87,7 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
         const vector rel = (x[i] - origin_)/lv.h;
         lv.cells.push_back
         ({
-            key(l, label(rel.x()), label(rel.y()), label(rel.z())), i
+            key(label(rel.x()), label(rel.y()), label(rel.z())), i
         });
     }
     for (level& lv : levels_)
@@ -114,8 +114,8 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
             for (label ci = i0; ci <= i1; ++ci)
             for (label cj = j0; cj <= j1; ++cj)
             {
-                const std::uint64_t kLo = key(l, ci, cj, k0);
-                const std::uint64_t kHi = key(l, ci, cj, k1);
+                const std::uint64_t kLo = key(ci, cj, k0);
+                const std::uint64_t kHi = key(ci, cj, k1);
                 auto it = std::lower_bound
                 (
                     lv.cells.begin(), lv.cells.end(),

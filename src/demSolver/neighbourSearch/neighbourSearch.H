@@ -57,7 +57,7 @@ class neighbourSearch
     label nBuilds_;
     label nCandidates_;
 
-    std::uint64_t key(const label l, const label i, const label j, const label k) const;
+    std::uint64_t key(const label i, const label j, const label k) const;
 
 public:
 
