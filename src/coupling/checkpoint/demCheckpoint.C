@@ -49,6 +49,70 @@ std::vector<Foam::dem::massLedger::exactMass> joinExact(const std::vector<i64>& 
     return m;
 }
 
+
+//- Write the first n elements of a particle field as a dataset
+void writeField
+(
+    Foam::h5Io::file& h,
+    const std::string& path,
+    const Foam::dem::particleFieldBase& f,
+    const Foam::label n
+)
+{
+    using namespace Foam::dem;
+    const int nc = f.nComponents();
+    switch (f.info().kind)
+    {
+        case fieldKind::scalarKind:
+        case fieldKind::vectorKind:
+            h.write(path, static_cast<const double*>(f.raw()), n, nc, f.info().units);
+            break;
+        case fieldKind::idKind:
+            h.write(path, static_cast<const i64*>(f.raw()), n, nc, f.info().units);
+            break;
+        case fieldKind::labelKind:
+        {
+            const Foam::label* l = static_cast<const Foam::label*>(f.raw());
+            h.write(path, std::vector<i64>(l, l + n), f.info().units);
+            break;
+        }
+    }
+}
+
+
+//- Read a particle field of n elements; false if the length differs
+bool readField
+(
+    const Foam::h5Io::file& h,
+    const std::string& path,
+    Foam::dem::particleFieldBase& f,
+    const Foam::label n
+)
+{
+    using namespace Foam::dem;
+    const int nc = f.nComponents();
+    if (f.info().kind == fieldKind::scalarKind || f.info().kind == fieldKind::vectorKind)
+    {
+        const std::vector<double> v = h.readDoubles(path, nc);
+        if (v.size() != size_t(n*nc)) return false;
+        std::copy(v.begin(), v.end(), static_cast<double*>(f.raw()));
+    }
+    else
+    {
+        const std::vector<i64> v = h.readInts(path, nc);
+        if (v.size() != size_t(n*nc)) return false;
+        if (f.info().kind == fieldKind::idKind)
+        {
+            std::copy(v.begin(), v.end(), static_cast<i64*>(f.raw()));
+        }
+        else
+        {
+            std::copy(v.begin(), v.end(), static_cast<Foam::label*>(f.raw()));
+        }
+    }
+    return true;
+}
+
 void syncFile(const Foam::fileName& f)
 {
     const int fd = ::open(f.c_str(), O_RDONLY);
@@ -159,18 +223,11 @@ void Foam::demCheckpoint::write
             h.write("/phases/density", rho, "kg/m^3");
         }
 
-        // Particles, in store order
+        // Particles, in store order: every restart field
         h.createGroup("/particles");
+        for (const dem::particleFieldBase* f : p.fields(dem::fieldFlag::restart))
         {
-            h.write("/particles/id", p.id(), n, 1);
-            h.write("/particles/x", &p.x()[0].x(), n, 3, "m");
-            h.write("/particles/U", &p.U()[0].x(), n, 3, "m/s");
-            h.write("/particles/omega", &p.omega()[0].x(), n, 3, "rad/s");
-            h.write("/particles/f", &p.f()[0].x(), n, 3, "N");
-            h.write("/particles/t", &p.t()[0].x(), n, 3, "N m");
-            h.write("/particles/d", p.d(), n, 1, "m");
-            std::vector<i64> ph(p.phase(), p.phase() + n);
-            h.write("/particles/phase", ph);
+            writeField(h, "/particles/" + f->name(), *f, n);
         }
 
         // Contact histories
@@ -265,7 +322,11 @@ void Foam::demCheckpoint::write
 }
 
 
-Foam::demCheckpoint::data Foam::demCheckpoint::read(const fileName& file)
+Foam::demCheckpoint::data Foam::demCheckpoint::read
+(
+    const fileName& file,
+    const dem::particleStore* layout
+)
 {
     data c;
     c.file = file;
@@ -306,29 +367,39 @@ Foam::demCheckpoint::data Foam::demCheckpoint::read(const fileName& file)
     c.phaseNames = h.readStrings("/phases/name");
     c.phaseDensity = h.readDoubles("/phases/density", 1);
 
-    c.id = h.readInts("/particles/id", 1);
-    c.x = h.readVectors("/particles/x");
-    c.U = h.readVectors("/particles/U");
-    c.omega = h.readVectors("/particles/omega");
-    c.f = h.readVectors("/particles/f");
-    c.t = h.readVectors("/particles/t");
-    c.d = h.readDoubles("/particles/d", 1);
-    c.phase = h.readInts("/particles/phase", 1);
-    const size_t n = c.id.size();
-    if
-    (
-        label(n) != h.attrInt("/", "nParticles")
-     || c.x.size() != n || c.U.size() != n || c.omega.size() != n
-     || c.f.size() != n || c.t.size() != n || c.d.size() != n
-     || c.phase.size() != n
-    )
+    const label nParticles = label(h.attrInt("/", "nParticles"));
+    dem::particleStore& p = c.particles;
+    if (layout)
     {
-        bad("particle datasets of different lengths (corrupt)");
+        for (const auto& f : layout->fields())
+        {
+            if (!p.findField(f->name())) p.addField(f->info());
+        }
     }
-    for (const i64 ph : c.phase)
+    p.resizeOwned(nParticles);
+    const dem::particleStore builtIn;
+    for (const dem::particleFieldBase* cf : p.fields(dem::fieldFlag::restart))
     {
-        if (ph < 0 || ph >= i64(c.phaseNames.size())) bad("bad phase index (corrupt)");
+        dem::particleFieldBase& f = *p.findField(cf->name());
+        const std::string path = "/particles/" + f.name();
+        if (!h.exists(path) && !builtIn.findField(f.name()))
+        {
+            WarningInFunction
+                << "Checkpoint " << file << " has no particle field "
+                << f.name().c_str() << ": it starts from its default" << endl;
+            continue;
+        }
+        if (!readField(h, path, f, nParticles))
+        {
+            bad("particle datasets of different lengths (corrupt)");
+        }
     }
+    for (label i = 0; i < nParticles; ++i)
+    {
+        const label ph = p.phase()[i];
+        if (ph < 0 || ph >= label(c.phaseNames.size())) bad("bad phase index (corrupt)");
+    }
+    p.setMassAndInertia(scalarList(c.phaseDensity.begin(), c.phaseDensity.end()));
 
     e.pairIds = h.readInts("/contacts/pair/id", 2);
     e.pairXi = h.readVectors("/contacts/pair/xi");
@@ -507,17 +578,11 @@ void Foam::demCheckpoint::addParticles(const data& d, dem::demCloud& cloud)
             << "Restart from " << d.file << " into a cloud that already has "
             << p.size() << " particles" << exit(FatalError);
     }
-    const dem::materialTable& m = cloud.materials();
     for (label i = 0; i < d.size(); ++i)
     {
-        const label ph = label(d.phase[i]);
-        const label k = p.addWithId
-        (
-            d.x[i], d.U[i], d.omega[i], d.d[i], ph, m.density(ph), d.id[i]
-        );
-        p.f()[k] = d.f[i];
-        p.t()[k] = d.t[i];
+        p.addFrom(d.particles, i);
     }
+    p.setMassAndInertia(cloud.materials().densities());
     p.setNextId(d.nextId);
     cloud.invalidateLists();
 }
@@ -608,7 +673,7 @@ void Foam::demCheckpoint::restart
     dem::massLedger* ledger
 )
 {
-    const data d = read(file);
+    const data d = read(file, &cloud.particles());
     addParticles(d, cloud);
     restore(d, cloud, ledger);
 }
@@ -630,7 +695,7 @@ Foam::label Foam::demCheckpoint::addPacking
     // Map the file's phases to the case's by name
     std::vector<label> map(d.phaseNames.size(), -1);
     std::vector<bool> used(d.phaseNames.size(), false);
-    for (const i64 ph : d.phase) used[ph] = true;
+    for (label i = 0; i < d.size(); ++i) used[d.particles.phase()[i]] = true;
     for (size_t k = 0; k < d.phaseNames.size(); ++k)
     {
         if (select && !take.found(word(d.phaseNames[k]))) continue;
@@ -670,9 +735,10 @@ Foam::label Foam::demCheckpoint::addPacking
     label nAdded = 0;
     for (label i = 0; i < d.size(); ++i)
     {
-        const label ph = map[d.phase[i]];
+        const dem::particleStore& q = d.particles;
+        const label ph = map[q.phase()[i]];
         if (ph < 0) continue;
-        cloud.addParticle(d.x[i] + offset, d.U[i], d.d[i], ph, d.omega[i]);
+        cloud.addParticle(q.x()[i] + offset, q.U()[i], q.d()[i], ph, q.omega()[i]);
         ++nAdded;
     }
     Info<< "initialPacking: " << nAdded << " particles from " << file

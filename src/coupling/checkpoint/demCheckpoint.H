@@ -8,8 +8,9 @@ Description
     dataset per field. The layout is in doc/fileFormats.md; the Python
     reader is tools/python/demCheckpoint.py.
 
-    What is saved: every particle (id, x, U, omega, f, t, d, phase, in the
-    store's order), the pair histories (two ids, spring), the wall
+    What is saved: every particle (every field the particle store declares
+    with the restart flag: id, x, U, omega, f, t, d, phase and those a model
+    adds; in the store's order), the pair histories (two ids, spring), the wall
     histories (id, wall, feature, spring), the engine counters (time, step,
     time step, skin, neighbour builds, displacement bound), the wall
     displacements, the state dictionary of every cloudFunction (OpenFOAM
@@ -67,11 +68,9 @@ public:
         // Phase table
         std::vector<std::string> phaseNames;
         std::vector<double> phaseDensity;
-        // Particles
-        std::vector<std::int64_t> id;
-        std::vector<vector> x, U, omega, f, t;
-        std::vector<double> d;
-        std::vector<std::int64_t> phase;
+        //- Particles: every restart field, in the saved order; mass and
+        //- inertia from the file's phase densities
+        dem::particleStore particles;
         // Engine: counters and contact histories
         dem::demCloud::engineState engine;
         // Walls
@@ -85,7 +84,7 @@ public:
         std::vector<dem::massLedger::exactMass> mInserted, mRemoved;
         std::vector<dem::massLedger::event> events;
 
-        label size() const { return label(id.size()); }
+        label size() const { return particles.nOwned(); }
     };
 
     //- FNV-1a 64-bit hash as 16 hex digits
@@ -109,8 +108,15 @@ public:
         const word& timeName = word::null
     );
 
-    //- Read and verify; FatalError if truncated or corrupt
-    static data read(const fileName& file);
+    //- Read and verify; FatalError if truncated or corrupt. The restart
+    //- fields read are the built-in ones and those layout declares
+    //- besides (a field missing in the file keeps its default, with a
+    //- warning)
+    static data read
+    (
+        const fileName& file,
+        const dem::particleStore* layout = nullptr
+    );
 
     //- True if the file reads and verifies; why: the message if not
     static bool valid(const fileName& file, std::string& why);

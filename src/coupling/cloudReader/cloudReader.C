@@ -83,24 +83,44 @@ Foam::cloudReader::cloudReader
         return cloudIO(mesh, cloudName, timeName, name);
     };
 
+    List<vector> x;
     {
         cloudPositions pos(io("positions"));
-        x_ = pos.positions();
+        x = pos.positions();
         cells_ = pos.cells();
     }
-    const label n = x_.size();
-
-    readField(io("U"), n, U_);
-    readField(io("omega"), n, omega_);
-    readField(io("d"), n, d_);
-    readField(io("phase"), n, phase_);
-
-    labelList id;
-    readField(io("id"), n, id);
-    id_.setSize(n);
-    forAll(id, i)
+    const label n = x.size();
+    particles_.resizeOwned(n);
+    std::copy(x.begin(), x.end(), particles_.x());
+    const unsigned flags = dem::fieldFlag::output | dem::fieldFlag::restart;
+    for (const dem::particleFieldBase* cf : particles_.fields(flags))
     {
-        id_[i] = id[i];
+        dem::particleFieldBase& f = *particles_.findField(cf->name());
+        const word name(f.name());
+        switch (f.info().kind)
+        {
+            case dem::fieldKind::scalarKind:
+            {
+                List<scalar> v;
+                readField(io(name), n, v);
+                std::copy(v.begin(), v.end(), static_cast<scalar*>(f.raw()));
+                break;
+            }
+            case dem::fieldKind::vectorKind:
+            {
+                List<vector> v;
+                readField(io(name), n, v);
+                std::copy(v.begin(), v.end(), static_cast<vector*>(f.raw()));
+                break;
+            }
+            default:
+            {
+                labelList v;
+                readField(io(name), n, v);
+                for (label i = 0; i < n; ++i) f.setComponent(i, 0, v[i]);
+                break;
+            }
+        }
     }
 }
 
@@ -110,9 +130,9 @@ Foam::cloudReader::cloudReader
 Foam::dem::particleStore::idType Foam::cloudReader::maxId() const
 {
     dem::particleStore::idType m = -1;
-    for (const auto i : id_)
+    for (label i = 0; i < size(); ++i)
     {
-        m = std::max(m, i);
+        m = std::max(m, particles_.id()[i]);
     }
     return m;
 }
@@ -124,22 +144,20 @@ void Foam::cloudReader::addTo
     const dem::materialTable& materials
 ) const
 {
-    forAll(x_, i)
+    const label* phase = particles_.phase();
+    for (label i = 0; i < size(); ++i)
     {
-        if (phase_[i] < 0 || phase_[i] >= materials.nPhases())
+        if (phase[i] < 0 || phase[i] >= materials.nPhases())
         {
             FatalErrorInFunction
-                << "particle " << id_[i] << " has phase " << phase_[i]
-                << ", there are " << materials.nPhases() << " phases"
-                << exit(FatalError);
+                << "particle " << particles_.id()[i] << " has phase "
+                << phase[i] << ", there are " << materials.nPhases()
+                << " phases" << exit(FatalError);
         }
-        p.addWithId
-        (
-            x_[i], U_[i], omega_[i], d_[i], phase_[i],
-            materials.density(phase_[i]), id_[i]
-        );
     }
+    for (label i = 0; i < size(); ++i)
+    {
+        p.addFrom(particles_, i);
+    }
+    p.setMassAndInertia(materials.densities());
 }
-
-
-// ************************************************************************* //

@@ -45,15 +45,13 @@ class cloudReader
 {
     // Private Data
 
-        List<vector> x_;
-        List<vector> U_;
-        List<vector> omega_;
-        scalarList d_;
-        labelList phase_;
-        List<dem::particleStore::idType> id_;
+        //- The particles: positions and every field a particle store
+        //- declares for both output and restart
+        dem::particleStore particles_;
 
         //- Cells of the positions file
         labelList cells_;
+
 
 public:
 
@@ -81,13 +79,9 @@ public:
 
     // Member Functions
 
-        label size() const { return x_.size(); }
-        const List<vector>& x() const { return x_; }
-        const List<vector>& U() const { return U_; }
-        const List<vector>& omega() const { return omega_; }
-        const scalarList& d() const { return d_; }
-        const labelList& phase() const { return phase_; }
-        const List<dem::particleStore::idType>& id() const { return id_; }
+        label size() const { return particles_.nOwned(); }
+        //- The particles read, in file order (mass and inertia unset)
+        const dem::particleStore& particles() const { return particles_; }
         const labelList& cells() const { return cells_; }
 
         //- Largest id read (-1 if none)

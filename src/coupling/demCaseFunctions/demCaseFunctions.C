@@ -54,7 +54,7 @@ Foam::demCaseFunctions::demCaseFunctions
     {
         // Exact restart: particles first (the ledger books them), then the
         // functions, then the engine, function and ledger states
-        const demCheckpoint::data d = demCheckpoint::read(restartCheckpoint);
+        const demCheckpoint::data d = demCheckpoint::read(restartCheckpoint, &cloud_.particles());
         if
         (
             d.demPropertiesHash

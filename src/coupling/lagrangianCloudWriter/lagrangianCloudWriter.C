@@ -93,43 +93,58 @@ Foam::fileName Foam::lagrangianCloudWriter::write
 
     cloudPositions(io("positions"), p.x(), posCell.cdata(), n).write();
 
-    List<scalar> s(n);
-    for (label i = 0; i < n; ++i) { s[i] = p.d()[i]; }
-    writeCloudField(io("d"), s);
-
-    s.setSize(n);
-    for (label i = 0; i < n; ++i) { s[i] = p.m()[i]; }
-    writeCloudField(io("mass"), s);
-
-    s.setSize(n);
-    for (label i = 0; i < n; ++i) { s[i] = mag(p.U()[i]); }
-    writeCloudField(io("speed"), s);
-
-    List<vector> v(n);
-    for (label i = 0; i < n; ++i) { v[i] = p.U()[i]; }
-    writeCloudField(io("U"), v);
-
-    v.setSize(n);
-    for (label i = 0; i < n; ++i) { v[i] = p.omega()[i]; }
-    writeCloudField(io("omega"), v);
-
-    labelList l(n);
-    for (label i = 0; i < n; ++i) { l[i] = p.phase()[i]; }
-    writeCloudField(io("phase"), l);
-
-    l.setSize(n);
-    for (label i = 0; i < n; ++i)
+    // Every field declared for output, then the derived speed
+    for (const dem::particleFieldBase* f : p.fields(dem::fieldFlag::output))
     {
-        if (p.id()[i] < 0 || p.id()[i] > labelMax)
+        const word name(f->name());
+        switch (f->info().kind)
         {
-            FatalErrorInFunction
-                << "particle id " << p.id()[i]
-                << " does not fit a label: use 64-bit labels"
-                << exit(FatalError);
+            case dem::fieldKind::scalarKind:
+            {
+                const scalar* v = static_cast<const scalar*>(f->raw());
+                List<scalar> s(v, v + n);
+                writeCloudField(io(name), s);
+                break;
+            }
+            case dem::fieldKind::vectorKind:
+            {
+                const vector* v = static_cast<const vector*>(f->raw());
+                List<vector> s(v, v + n);
+                writeCloudField(io(name), s);
+                break;
+            }
+            case dem::fieldKind::labelKind:
+            {
+                const label* v = static_cast<const label*>(f->raw());
+                labelList s(v, v + n);
+                writeCloudField(io(name), s);
+                break;
+            }
+            case dem::fieldKind::idKind:
+            {
+                const dem::particleStore::idType* v =
+                    static_cast<const dem::particleStore::idType*>(f->raw());
+                labelList s(n);
+                for (label i = 0; i < n; ++i)
+                {
+                    if (v[i] < 0 || v[i] > labelMax)
+                    {
+                        FatalErrorInFunction
+                            << "particle " << name << ' ' << v[i]
+                            << " does not fit a label: use 64-bit labels"
+                            << exit(FatalError);
+                    }
+                    s[i] = label(v[i]);
+                }
+                writeCloudField(io(name), s);
+                break;
+            }
         }
-        l[i] = label(p.id()[i]);
     }
-    writeCloudField(io("id"), l);
+
+    List<scalar> speed(n);
+    for (label i = 0; i < n; ++i) { speed[i] = mag(p.U()[i]); }
+    writeCloudField(io("speed"), speed);
 
     writeCloudField(io("inMesh"), inMesh);
 

@@ -89,6 +89,43 @@ vtkSmartPointer<vtkDoubleArray> scalarArray
     return a;
 }
 
+
+//- The first n elements of a particle field as a VTK array of its name
+vtkSmartPointer<vtkDataArray> fieldArray
+(
+    const Foam::dem::particleFieldBase& f,
+    const Foam::label n
+)
+{
+    using namespace Foam::dem;
+    const char* name = f.name().c_str();
+    switch (f.info().kind)
+    {
+        case fieldKind::vectorKind:
+            return vectorArray(name, static_cast<const Foam::vector*>(f.raw()), n);
+        case fieldKind::scalarKind:
+            return scalarArray(name, n, [&](Foam::label i) { return f.component(i, 0); });
+        case fieldKind::labelKind:
+        {
+            auto a = vtkSmartPointer<vtkIntArray>::New();
+            a->SetName(name);
+            a->SetNumberOfTuples(n);
+            const Foam::label* v = static_cast<const Foam::label*>(f.raw());
+            for (Foam::label i = 0; i < n; ++i) a->SetValue(i, v[i]);
+            return a;
+        }
+        default:
+        {
+            auto a = vtkSmartPointer<vtkTypeInt64Array>::New();
+            a->SetName(name);
+            a->SetNumberOfTuples(n);
+            const std::int64_t* v = static_cast<const std::int64_t*>(f.raw());
+            for (Foam::label i = 0; i < n; ++i) a->SetValue(i, v[i]);
+            return a;
+        }
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -254,28 +291,15 @@ Foam::fileName Foam::vtkCloudWriter::write(const dem::particleStore& p)
     poly->SetVerts(verts);
 
     vtkPointData* pd = poly->GetPointData();
-    pd->AddArray(scalarArray("d", n, [&](label i) { return p.d()[i]; }));
-    pd->AddArray(scalarArray("mass", n, [&](label i) { return p.m()[i]; }));
+    // Every field declared for output, then the derived speed
+    for (const dem::particleFieldBase* f : p.fields(dem::fieldFlag::output))
+    {
+        pd->AddArray(fieldArray(*f, n));
+    }
     pd->AddArray
     (
         scalarArray("speed", n, [&](label i) { return mag(p.U()[i]); })
     );
-    pd->AddArray(vectorArray("U", p.U(), n));
-    pd->AddArray(vectorArray("omega", p.omega(), n));
-
-    vtkNew<vtkIntArray> phase;
-    phase->SetName("phase");
-    phase->SetNumberOfTuples(n);
-    vtkNew<vtkTypeInt64Array> id;
-    id->SetName("id");
-    id->SetNumberOfTuples(n);
-    for (label i = 0; i < n; ++i)
-    {
-        phase->SetValue(i, p.phase()[i]);
-        id->SetValue(i, p.id()[i]);
-    }
-    pd->AddArray(phase);
-    pd->AddArray(id);
     pd->SetActiveScalars("d");
     pd->SetActiveVectors("U");
 

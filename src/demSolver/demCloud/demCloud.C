@@ -34,6 +34,10 @@ Foam::dem::demCloud::demCloud
     maxOverlapRatio_(0),
     elasticEnergy_(0),
     trackEnergy_(false),
+    Su_(nullptr),
+    Sp_(nullptr),
+    Uhalf_(nullptr),
+    impulse_(nullptr),
     buildOffset_(0)
 {
     if (skinGiven_)
@@ -56,6 +60,65 @@ Foam::dem::demCloud::demCloud
         }
     }
     readWalls(surfaceDir);
+    readForces();
+}
+
+
+void Foam::dem::demCloud::readForces()
+{
+    if (!dict_.found("particleForces")) return;
+    const dictionary& fd = dict_.subDict("particleForces");
+    for (const entry& e : fd)
+    {
+        addForce(particleForce::New(e.keyword(), e.isDict() ? e.dict() : fd, g_));
+    }
+}
+
+
+void Foam::dem::demCloud::addForce(autoPtr<particleForce>&& f)
+{
+    for (const particleForce& other : forces_)
+    {
+        if (other.name() == f->name())
+        {
+            FatalErrorInFunction
+                << "Particle force " << f->name() << " is added twice"
+                << exit(FatalError);
+        }
+    }
+    if (!Su_)
+    {
+        using namespace fieldFlag;
+        // Saved: the next step starts from them (exact restart)
+        Su_ = &particles_.addField<vector>("forceSu", "N", restart | migrate);
+        Sp_ = &particles_.addField<scalar>("forceSp", "kg/s", restart | migrate);
+        impulse_ =
+            &particles_.addField<vector>("forceImpulse", "N s", restart | migrate);
+        Uhalf_ = &particles_.addField<vector>("Uhalf", "m/s", 0);
+    }
+    forces_.append(f.ptr());
+    listValid_ = false;
+}
+
+
+void Foam::dem::demCloud::resetForceImpulse()
+{
+    if (impulse_)
+    {
+        std::fill(impulse_->values().begin(), impulse_->values().end(), vector::zero);
+    }
+}
+
+
+void Foam::dem::demCloud::computeParticleForces()
+{
+    if (forces_.empty()) return;
+    std::fill(Su_->values().begin(), Su_->values().end(), vector::zero);
+    std::fill(Sp_->values().begin(), Sp_->values().end(), scalar(0));
+    for (const particleForce& f : forces_)
+    {
+        f.addCoupled(particles_, Su_->data(), Sp_->data());
+    }
 }
 
 
@@ -212,38 +275,11 @@ void Foam::dem::demCloud::step()
         setTimeStep();
         rebuildLists();
         computeForces();
+        computeParticleForces();
         initialised_ = true;
     }
     const scalar dt = dt_;
-    particleStore& p = particles_;
-    const label n = p.nOwned();
-
-    // Predict U^{n+1} = U^n + dt a^n for the velocity-dependent forces,
-    // drift x^{n+1} = x^n + dt (U^n + dt/2 a^n), keep a^n
-    {
-        vector* U = p.U();
-        vector* w = p.omega();
-        vector* f = p.f();
-        vector* t = p.t();
-        vector* fOld = p.fOld();
-        vector* tOld = p.tOld();
-        vector* x = p.x();
-        const scalar* m = p.m();
-        const scalar* I = p.I();
-        scalar maxDx2 = 0;
-        for (label i = 0; i < n; ++i)
-        {
-            const vector a = f[i]/m[i] + g_;
-            const vector dx = dt*(U[i] + (0.5*dt)*a);
-            maxDx2 = max(maxDx2, magSqr(dx));
-            x[i] += dx;
-            U[i] += dt*a;
-            w[i] += (dt/I[i])*t[i];
-            fOld[i] = f[i];
-            tOld[i] = t[i];
-        }
-        displacementBound_ += std::sqrt(maxDx2);
-    }
+    if (forces_.empty()) drift(dt); else driftWithForces(dt);
     for (wall& wl : walls_) wl.move(dt);
 
     if
@@ -256,24 +292,7 @@ void Foam::dem::demCloud::step()
         rebuildLists();
     }
     computeForces();
-
-    // Correct: U^{n+1} = U^n + dt/2 (a^n + a^{n+1})
-    if (n > 0)
-    {
-        const scalar* m = p.m();
-        const scalar* I = p.I();
-        vector* f = p.f();
-        vector* t = p.t();
-        vector* fOld = p.fOld();
-        vector* tOld = p.tOld();
-        vector* U = p.U();
-        vector* w = p.omega();
-        for (label i = 0; i < n; ++i)
-        {
-            U[i] += (0.5*dt/m[i])*(f[i] - fOld[i]);
-            w[i] += (0.5*dt/I[i])*(t[i] - tOld[i]);
-        }
-    }
+    if (forces_.empty()) kick(dt); else kickWithForces(dt);
 
     time_ += dt;
     ++step_;
@@ -303,4 +322,131 @@ Foam::label Foam::dem::demCloud::evolveTo(const scalar tEnd)
         ++nSteps;
     }
     return nSteps;
+}
+
+
+void Foam::dem::demCloud::drift(const scalar dt)
+{
+    // Predict U^{n+1} = U^n + dt a^n for the velocity-dependent forces,
+    // drift x^{n+1} = x^n + dt (U^n + dt/2 a^n), keep a^n
+    particleStore& p = particles_;
+    const label n = p.nOwned();
+    vector* U = p.U();
+    vector* w = p.omega();
+    const vector* f = p.f();
+    const vector* t = p.t();
+    vector* fOld = p.fOld();
+    vector* tOld = p.tOld();
+    vector* x = p.x();
+    const scalar* m = p.m();
+    const scalar* I = p.I();
+    scalar maxDx2 = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const vector a = f[i]/m[i] + g_;
+        const vector dx = dt*(U[i] + (0.5*dt)*a);
+        maxDx2 = max(maxDx2, magSqr(dx));
+        x[i] += dx;
+        U[i] += dt*a;
+        w[i] += (dt/I[i])*t[i];
+        fOld[i] = f[i];
+        tOld[i] = t[i];
+    }
+    displacementBound_ += std::sqrt(maxDx2);
+}
+
+
+void Foam::dem::demCloud::kick(const scalar dt)
+{
+    // Correct: U^{n+1} = U^n + dt/2 (a^n + a^{n+1})
+    particleStore& p = particles_;
+    const label n = p.nOwned();
+    const scalar* m = p.m();
+    const scalar* I = p.I();
+    const vector* f = p.f();
+    const vector* t = p.t();
+    const vector* fOld = p.fOld();
+    const vector* tOld = p.tOld();
+    vector* U = p.U();
+    vector* w = p.omega();
+    for (label i = 0; i < n; ++i)
+    {
+        U[i] += (0.5*dt/m[i])*(f[i] - fOld[i]);
+        w[i] += (0.5*dt/I[i])*(t[i] - tOld[i]);
+    }
+}
+
+
+namespace
+{
+//- (1 - exp(-beta tau))/beta, tau at beta = 0
+inline Foam::scalar relaxFactor(const Foam::scalar beta, const Foam::scalar tau)
+{
+    const Foam::scalar bt = beta*tau;
+    return bt > 1e-8 ? -std::expm1(-bt)/beta : tau*(1 - 0.5*bt);
+}
+}
+
+
+void Foam::dem::demCloud::driftWithForces(const scalar dt)
+{
+    particleStore& p = particles_;
+    const label n = p.nOwned();
+    vector* U = p.U();
+    vector* w = p.omega();
+    const vector* f = p.f();
+    const vector* t = p.t();
+    vector* fOld = p.fOld();
+    vector* tOld = p.tOld();
+    vector* x = p.x();
+    const scalar* m = p.m();
+    const scalar* I = p.I();
+    const vector* Su = Su_->data();
+    const scalar* Sp = Sp_->data();
+    vector* Uh = Uhalf_->data();
+    vector* J = impulse_->data();
+    scalar maxDx2 = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar beta = Sp[i]/m[i];
+        const vector r = (f[i] + Su[i])/m[i] + g_ - beta*U[i];
+        // The forces' impulse: momentum change less contacts and gravity
+        J[i] -= m[i]*U[i] + (0.5*dt)*(f[i] + m[i]*g_);
+        Uh[i] = U[i] + relaxFactor(beta, 0.5*dt)*r;
+        const vector dx = dt*Uh[i];
+        maxDx2 = max(maxDx2, magSqr(dx));
+        x[i] += dx;
+        U[i] += relaxFactor(beta, dt)*r;
+        w[i] += (dt/I[i])*t[i];
+        fOld[i] = f[i];
+        tOld[i] = t[i];
+    }
+    displacementBound_ += std::sqrt(maxDx2);
+}
+
+
+void Foam::dem::demCloud::kickWithForces(const scalar dt)
+{
+    computeParticleForces();
+    particleStore& p = particles_;
+    const label n = p.nOwned();
+    const scalar* m = p.m();
+    const scalar* I = p.I();
+    const vector* f = p.f();
+    const vector* t = p.t();
+    const vector* tOld = p.tOld();
+    vector* U = p.U();
+    vector* w = p.omega();
+    const vector* Su = Su_->data();
+    const scalar* Sp = Sp_->data();
+    const vector* Uh = Uhalf_->data();
+    vector* J = impulse_->data();
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar beta = Sp[i]/m[i];
+        const vector r = (f[i] + Su[i])/m[i] + g_ - beta*Uh[i];
+        U[i] = Uh[i] + relaxFactor(beta, 0.5*dt)*r;
+        J[i] += m[i]*U[i] - (0.5*dt)*(f[i] + m[i]*g_);
+        w[i] += (0.5*dt/I[i])*(t[i] - tOld[i]);
+    }
 }

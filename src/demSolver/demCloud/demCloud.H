@@ -18,6 +18,24 @@ Description
     accurate damping; positions are exactly velocity Verlet's, so the
     momentum and energy properties of velocity Verlet are kept).
 
+    Non-contact forces (particleForce: drag, buoyancy, ...) give an
+    explicit part \f$ S_u \f$ and an implicit coefficient \f$ S_p \f$,
+    \f$ F = S_u - S_p U \f$. With \f$ \beta = S_p/m \f$ and
+    \f$ a = (F_c + S_u)/m + g \f$ each half kick is the exact solution of
+    \f$ \dot U = a - \beta U \f$ over \f$ \Delta t/2 \f$:
+    \f[
+        U \leftarrow U + \phi(\beta, \tfrac{\Delta t}{2})(a - \beta U),
+        \quad \phi(\beta, \tau) = \frac{1 - e^{-\beta\tau}}{\beta}
+    \f]
+    which is velocity Verlet for \f$ \beta \to 0 \f$, second order, and
+    stable for any \f$ \beta \Delta t \f$ (a particle whose response time is
+    below the step relaxes to its terminal velocity within the step). The
+    forces are evaluated at \f$ x^{n+1} \f$ with the predicted velocity,
+    after the contacts. The impulse the forces gave each particle (its
+    momentum change less the contact and gravity impulses, the trapezoidal
+    contact impulse being velocity Verlet's) is summed in the particle
+    field forceImpulse [N s] for the momentum exchange with a gas.
+
     The time step is timeStep, or the smallest collision time divided by
     collisionTimeRatio. The collision time is taken over every phase pair
     and phase-wall pair at the smallest diameter of each phase (from its
@@ -42,6 +60,7 @@ Usage
         reorderInterval    | list builds between reorders (0 off) | no   | 20
         phases, wallMaterials, interactions | see materialTable | yes   |
         walls              | wall dictionaries, see wall        | no     |
+        particleForces     | non-contact forces, see particleForce | no  |
     \endtable
 
 SourceFiles
@@ -58,6 +77,7 @@ SourceFiles
 #include "wall.H"
 #include "neighbourSearch.H"
 #include "cloudFunction.H"
+#include "particleForce.H"
 #include "PtrList.H"
 #include <unordered_map>
 
@@ -174,6 +194,17 @@ private:
     //- Insertion, outlets, monitors
     PtrList<cloudFunction> functions_;
 
+    //- Non-contact forces
+    PtrList<particleForce> forces_;
+
+    //- Fields of the non-contact forces (declared with the first force):
+    //  explicit part, implicit coefficient, the half-step velocity and the
+    //  impulse given since the last resetForceImpulse()
+    particleField<vector>* Su_;
+    particleField<scalar>* Sp_;
+    particleField<vector>* Uhalf_;
+    particleField<vector>* impulse_;
+
     //- Builds before this cloud's search existed (restart): the reorder
     //  counter is search_.nBuilds() + buildOffset_
     label buildOffset_;
@@ -187,6 +218,15 @@ private:
         void computeForces();
         void pairForces();
         void wallForces();
+        void readForces();
+        //- Sum the non-contact forces into Su and Sp
+        void computeParticleForces();
+        //- First half kick and drift: without and with non-contact forces
+        void drift(const scalar dt);
+        void driftWithForces(const scalar dt);
+        //- Second half kick
+        void kick(const scalar dt);
+        void kickWithForces(const scalar dt);
 
 public:
 
@@ -243,6 +283,14 @@ public:
 
         //- Add a function called around every step (the cloud owns it)
         void addFunction(cloudFunction* f) { functions_.append(f); }
+
+        //- Add a non-contact force (the cloud owns it)
+        void addForce(autoPtr<particleForce>&& f);
+
+        const PtrList<particleForce>& forces() const { return forces_; }
+
+        //- Zero the forces' impulse field (start of a fluid step)
+        void resetForceImpulse();
 
         PtrList<cloudFunction>& functions() { return functions_; }
 

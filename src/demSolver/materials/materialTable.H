@@ -68,6 +68,7 @@ SourceFiles
 #include "dictionary.H"
 #include "pairCoeffs.H"
 #include "wordList.H"
+#include "scalarList.H"
 #include "PtrList.H"
 #include <vector>
 
@@ -100,6 +101,11 @@ public:
     const wordList& names() const { return names_; }
     const word& name(const label i) const { return names_[i]; }
     scalar density(const label phase) const { return density_[phase]; }
+    //- Density of every phase, in phase order [kg/m^3]
+    scalarList densities() const
+    {
+        return scalarList(density_.begin(), density_.end());
+    }
     const dictionary& materialDict(const label i) const { return dicts_[i]; }
 
     //- Index of a phase or wall material by name (FatalIOError if unknown)

@@ -7,7 +7,76 @@ Foam::dem::particleStore::particleStore(const label proc, const label nProcs)
     nOwned_(0),
     nextId_(proc),
     idStride_(nProcs)
-{}
+{
+    using namespace fieldFlag;
+    const unsigned state = restart | ghost | migrate;
+    x_ = &addField<vector>("x", "m", state);
+    U_ = &addField<vector>("U", "m/s", output | state);
+    omega_ = &addField<vector>("omega", "rad/s", output | state);
+    // The force and torque of the last step start the next one
+    f_ = &addField<vector>("f", "N", restart | migrate);
+    t_ = &addField<vector>("t", "N m", restart | migrate);
+    fOld_ = &addField<vector>("fOld", "N", 0);
+    tOld_ = &addField<vector>("tOld", "N m", 0);
+    d_ = &addField<scalar>("d", "m", output | state);
+    m_ = &addField<scalar>("mass", "kg", output | ghost | migrate);
+    I_ = &addField<scalar>("I", "kg m^2", ghost | migrate);
+    phase_ = &addField<label>("phase", "", output | state);
+    id_ = &addField<idType>("id", "", output | state, -1);
+}
+
+
+Foam::dem::particleFieldBase& Foam::dem::particleStore::addField
+(
+    const fieldInfo& info
+)
+{
+    switch (info.kind)
+    {
+        case fieldKind::scalarKind:
+            return addField<scalar>(info.name, info.units, info.flags, info.defaultValue);
+        case fieldKind::vectorKind:
+            return addField<vector>(info.name, info.units, info.flags, info.defaultValue);
+        case fieldKind::labelKind:
+            return addField<label>(info.name, info.units, info.flags, info.defaultValue);
+        default:
+            return addField<idType>(info.name, info.units, info.flags, info.defaultValue);
+    }
+}
+
+
+Foam::dem::particleFieldBase* Foam::dem::particleStore::findField
+(
+    const std::string& name
+)
+{
+    for (const auto& f : fields_)
+    {
+        if (f->name() == name) return f.get();
+    }
+    return nullptr;
+}
+
+
+const Foam::dem::particleFieldBase* Foam::dem::particleStore::findField
+(
+    const std::string& name
+) const
+{
+    return const_cast<particleStore*>(this)->findField(name);
+}
+
+
+std::vector<const Foam::dem::particleFieldBase*>
+Foam::dem::particleStore::fields(const unsigned flags) const
+{
+    std::vector<const particleFieldBase*> out;
+    for (const auto& f : fields_)
+    {
+        if (f->info().has(flags)) out.push_back(f.get());
+    }
+    return out;
+}
 
 
 Foam::label Foam::dem::particleStore::add
@@ -42,24 +111,22 @@ Foam::label Foam::dem::particleStore::addWithId
             << "Cannot add owned particles while ghosts are present"
             << abort(FatalError);
     }
+    for (const auto& f : fields_) f->pushDefault();
+    const label i = nOwned_++;
     const scalar m = density*constant::mathematical::pi*d*d*d/6.0;
-    x_.push_back(x);
-    U_.push_back(U);
-    omega_.push_back(omega);
-    f_.push_back(Zero);
-    t_.push_back(Zero);
-    fOld_.push_back(Zero);
-    tOld_.push_back(Zero);
-    d_.push_back(d);
-    m_.push_back(m);
-    I_.push_back(0.1*m*d*d);
-    phase_.push_back(phase);
-    id_.push_back(id);
+    x_->values()[i] = x;
+    U_->values()[i] = U;
+    omega_->values()[i] = omega;
+    d_->values()[i] = d;
+    m_->values()[i] = m;
+    I_->values()[i] = 0.1*m*d*d;
+    phase_->values()[i] = phase;
+    id_->values()[i] = id;
     if (id >= nextId_)
     {
         nextId_ = id + idStride_;
     }
-    return nOwned_++;
+    return i;
 }
 
 
@@ -71,40 +138,18 @@ void Foam::dem::particleStore::remove(const label i)
         FatalErrorInFunction
             << "Bad index " << i << " or ghosts present" << abort(FatalError);
     }
-    x_[i] = x_[last]; U_[i] = U_[last]; omega_[i] = omega_[last];
-    f_[i] = f_[last]; t_[i] = t_[last]; d_[i] = d_[last]; m_[i] = m_[last];
-    fOld_[i] = fOld_[last]; tOld_[i] = tOld_[last];
-    I_[i] = I_[last]; phase_[i] = phase_[last]; id_[i] = id_[last];
-    x_.pop_back(); U_.pop_back(); omega_.pop_back(); f_.pop_back();
-    t_.pop_back(); d_.pop_back(); m_.pop_back(); I_.pop_back();
-    fOld_.pop_back(); tOld_.pop_back();
-    phase_.pop_back(); id_.pop_back();
+    for (const auto& f : fields_)
+    {
+        f->copy(i, last);
+        f->popBack();
+    }
     --nOwned_;
 }
 
 
 void Foam::dem::particleStore::clearGhosts()
 {
-    x_.resize(nOwned_); U_.resize(nOwned_); omega_.resize(nOwned_);
-    f_.resize(nOwned_); t_.resize(nOwned_); d_.resize(nOwned_);
-    fOld_.resize(nOwned_); tOld_.resize(nOwned_);
-    m_.resize(nOwned_); I_.resize(nOwned_); phase_.resize(nOwned_);
-    id_.resize(nOwned_);
-}
-
-
-namespace
-{
-template<class T>
-void permute(std::vector<T>& a, const Foam::labelList& order)
-{
-    std::vector<T> b(a.size());
-    for (Foam::label k = 0; k < order.size(); ++k)
-    {
-        b[k] = a[order[k]];
-    }
-    a.swap(b);
-}
+    for (const auto& f : fields_) f->resize(nOwned_);
 }
 
 
@@ -116,25 +161,137 @@ void Foam::dem::particleStore::reorder(const labelList& order)
             << "Order of size " << order.size() << " for " << nOwned_
             << " owned particles" << abort(FatalError);
     }
-    permute(x_, order); permute(U_, order); permute(omega_, order);
-    permute(f_, order); permute(t_, order); permute(d_, order);
-    permute(fOld_, order); permute(tOld_, order);
-    permute(m_, order); permute(I_, order); permute(phase_, order);
-    permute(id_, order);
+    for (const auto& f : fields_) f->permute(order);
 }
 
 
 void Foam::dem::particleStore::clearForces()
 {
-    std::fill(f_.begin(), f_.end(), vector::zero);
-    std::fill(t_.begin(), t_.end(), vector::zero);
+    std::fill(f_->values().begin(), f_->values().end(), vector::zero);
+    std::fill(t_->values().begin(), t_->values().end(), vector::zero);
+}
+
+
+void Foam::dem::particleStore::resizeOwned(const label n)
+{
+    nOwned_ = n;
+    for (const auto& f : fields_) f->resize(n);
+}
+
+
+void Foam::dem::particleStore::setMassAndInertia
+(
+    const scalarUList& densityOfPhase
+)
+{
+    const scalar pi = constant::mathematical::pi;
+    for (label i = 0; i < size(); ++i)
+    {
+        const scalar d = d_->values()[i];
+        const scalar m = densityOfPhase[phase_->values()[i]]*pi*d*d*d/6.0;
+        m_->values()[i] = m;
+        I_->values()[i] = 0.1*m*d*d;
+    }
+}
+
+
+Foam::label Foam::dem::particleStore::addFrom
+(
+    const particleStore& src,
+    const label i
+)
+{
+    if (size() != nOwned_)
+    {
+        FatalErrorInFunction
+            << "Cannot add owned particles while ghosts are present"
+            << abort(FatalError);
+    }
+    for (const auto& f : fields_) f->pushDefault();
+    const label k = nOwned_++;
+    for (const auto& f : fields_)
+    {
+        const particleFieldBase* s = src.findField(f->name());
+        if (s && s->info().kind == f->info().kind)
+        {
+            f->copyElement(k, *s, i);
+        }
+    }
+    if (id_->values()[k] >= nextId_)
+    {
+        nextId_ = id_->values()[k] + idStride_;
+    }
+    return k;
+}
+
+
+size_t Foam::dem::particleStore::packedSize(const unsigned flags) const
+{
+    size_t s = 0;
+    for (const auto& f : fields_)
+    {
+        if (f->info().has(flags)) s += f->elementSize();
+    }
+    return s;
+}
+
+
+void Foam::dem::particleStore::pack
+(
+    const label i,
+    const unsigned flags,
+    std::vector<char>& buf
+) const
+{
+    for (const auto& f : fields_)
+    {
+        if (f->info().has(flags)) f->pack(i, buf);
+    }
+}
+
+
+void Foam::dem::particleStore::unpackInto
+(
+    const label i,
+    const unsigned flags,
+    const char*& pos
+)
+{
+    for (const auto& f : fields_)
+    {
+        if (f->info().has(flags)) f->unpack(i, pos);
+    }
+}
+
+
+Foam::label Foam::dem::particleStore::unpackOwned(const char*& pos)
+{
+    if (size() != nOwned_)
+    {
+        FatalErrorInFunction
+            << "Cannot add owned particles while ghosts are present"
+            << abort(FatalError);
+    }
+    for (const auto& f : fields_) f->pushDefault();
+    const label i = nOwned_++;
+    unpackInto(i, fieldFlag::migrate, pos);
+    return i;
+}
+
+
+Foam::label Foam::dem::particleStore::unpackGhost(const char*& pos)
+{
+    for (const auto& f : fields_) f->pushDefault();
+    const label i = size() - 1;
+    unpackInto(i, fieldFlag::ghost, pos);
+    return i;
 }
 
 
 Foam::scalar Foam::dem::particleStore::totalMass() const
 {
     scalar s = 0;
-    for (label i = 0; i < nOwned_; ++i) s += m_[i];
+    for (label i = 0; i < nOwned_; ++i) s += m()[i];
     return s;
 }
 
@@ -144,7 +301,7 @@ Foam::scalar Foam::dem::particleStore::kineticEnergy() const
     scalar e = 0;
     for (label i = 0; i < nOwned_; ++i)
     {
-        e += 0.5*(m_[i]*magSqr(U_[i]) + I_[i]*magSqr(omega_[i]));
+        e += 0.5*(m()[i]*magSqr(U()[i]) + I()[i]*magSqr(omega()[i]));
     }
     return e;
 }
@@ -153,7 +310,7 @@ Foam::scalar Foam::dem::particleStore::kineticEnergy() const
 Foam::vector Foam::dem::particleStore::linearMomentum() const
 {
     vector p(Zero);
-    for (label i = 0; i < nOwned_; ++i) p += m_[i]*U_[i];
+    for (label i = 0; i < nOwned_; ++i) p += m()[i]*U()[i];
     return p;
 }
 
@@ -163,7 +320,7 @@ Foam::vector Foam::dem::particleStore::angularMomentum() const
     vector L(Zero);
     for (label i = 0; i < nOwned_; ++i)
     {
-        L += m_[i]*(x_[i] ^ U_[i]) + I_[i]*omega_[i];
+        L += m()[i]*(x()[i] ^ U()[i]) + I()[i]*omega()[i];
     }
     return L;
 }

@@ -229,12 +229,12 @@ TEST(checkpoint, roundTripOfEveryField)
     ASSERT_EQ(d.size(), p.nOwned());
     for (label i = 0; i < p.nOwned(); ++i)
     {
-        EXPECT_EQ(d.id[i], p.id()[i]);
-        EXPECT_TRUE(same(d.x[i], p.x()[i]) && same(d.U[i], p.U()[i]));
-        EXPECT_TRUE(same(d.omega[i], p.omega()[i]));
-        EXPECT_TRUE(same(d.f[i], p.f()[i]) && same(d.t[i], p.t()[i]));
-        EXPECT_EQ(d.d[i], p.d()[i]);
-        EXPECT_EQ(d.phase[i], p.phase()[i]);
+        EXPECT_EQ(d.particles.id()[i], p.id()[i]);
+        EXPECT_TRUE(same(d.particles.x()[i], p.x()[i]) && same(d.particles.U()[i], p.U()[i]));
+        EXPECT_TRUE(same(d.particles.omega()[i], p.omega()[i]));
+        EXPECT_TRUE(same(d.particles.f()[i], p.f()[i]) && same(d.particles.t()[i], p.t()[i]));
+        EXPECT_EQ(d.particles.d()[i], p.d()[i]);
+        EXPECT_EQ(d.particles.phase()[i], p.phase()[i]);
     }
     EXPECT_EQ(d.nextId, p.nextId());
     EXPECT_EQ(d.runTime, 0.25);

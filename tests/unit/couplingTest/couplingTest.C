@@ -229,12 +229,12 @@ void roundTrip(const std::string& format, const std::string& compression)
 
     for (label i = 0; i < n; ++i)
     {
-        EXPECT_EQ(in.x()[i], p.x()[i]) << i;
-        EXPECT_EQ(in.U()[i], p.U()[i]) << i;
-        EXPECT_EQ(in.omega()[i], p.omega()[i]) << i;
-        EXPECT_EQ(in.d()[i], p.d()[i]) << i;
-        EXPECT_EQ(in.phase()[i], p.phase()[i]) << i;
-        EXPECT_EQ(in.id()[i], p.id()[i]) << i;
+        EXPECT_EQ(in.particles().x()[i], p.x()[i]) << i;
+        EXPECT_EQ(in.particles().U()[i], p.U()[i]) << i;
+        EXPECT_EQ(in.particles().omega()[i], p.omega()[i]) << i;
+        EXPECT_EQ(in.particles().d()[i], p.d()[i]) << i;
+        EXPECT_EQ(in.particles().phase()[i], p.phase()[i]) << i;
+        EXPECT_EQ(in.particles().id()[i], p.id()[i]) << i;
 
         const label celli = mesh.findCell(p.x()[i]);
         EXPECT_EQ(cells[i], celli) << i;
