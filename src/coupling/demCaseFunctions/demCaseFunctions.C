@@ -21,7 +21,6 @@ Foam::demCaseFunctions::demCaseFunctions
     outputDict_(demDict.subOrEmptyDict("output")),
     cloudName_(outputDict_.getOrDefault<word>("cloudName", "demCloud")),
     locator_(mesh),
-    cells_(),
     lagWriter_(locator_, cloudName_),
     vtkWriter_(),
     demDict_(demDict),
@@ -211,9 +210,12 @@ bool Foam::demCaseFunctions::readRestart()
         return false;
     }
     const cloudReader reader(mesh_, cloudName_);
-    reader.addTo(cloud_.particles(), cloud_.materials());
+    dem::particleStore& p = cloud_.particles();
+    const label n0 = p.nOwned();
+    reader.addTo(p, cloud_.materials());
     cloud_.invalidateLists();
-    cells_ = reader.cells();
+    label* cells = particleLocator::cellField(p).data();
+    forAll(reader.cells(), i) cells[n0 + i] = reader.cells()[i];
     Info<< "Read " << reader.size() << " particles of cloud " << cloudName_
         << " at time " << mesh_.time().timeName() << nl << endl;
     return true;
@@ -237,14 +239,13 @@ void Foam::demCaseFunctions::report(Ostream& os) const
 void Foam::demCaseFunctions::write()
 {
     clockTime clock;
-    const dem::particleStore& p = cloud_.particles();
-    if (cells_.size() != p.nOwned())
-    {
-        cells_.setSize(p.nOwned(), -1);
-    }
-    const label nOutside = locator_.locate(p, cells_);
+    dem::particleStore& p = cloud_.particles();
+    const label nOutside = locator_.locate(p);
     const scalar tLocate = clock.timeIncrement();
-    lagWriter_.write(p, cells_);
+    lagWriter_.write
+    (
+        p, labelUList(particleLocator::cellField(p).data(), p.nOwned())
+    );
     const scalar tLag = clock.timeIncrement();
     scalar tVtk = 0;
     if (vtkWriter_.valid())

@@ -67,7 +67,6 @@ class demCaseFunctions
     const dictionary outputDict_;
     const word cloudName_;
     particleLocator locator_;
-    labelList cells_;
     lagrangianCloudWriter lagWriter_;
     autoPtr<vtkCloudWriter> vtkWriter_;
     std::shared_ptr<dem::massLedger> ledger_;

@@ -136,4 +136,36 @@ Foam::label Foam::particleLocator::locate
 }
 
 
+Foam::dem::particleField<Foam::label>& Foam::particleLocator::cellField
+(
+    dem::particleStore& p
+)
+{
+    dem::particleFieldBase* f = p.findField("cell");
+    if (f)
+    {
+        return p.field<label>("cell");
+    }
+    // Not migrated: cell labels are local to a processor's mesh
+    return p.addField<label>("cell", "", 0, -1);
+}
+
+
+Foam::label Foam::particleLocator::locate(dem::particleStore& p) const
+{
+    label* cells = cellField(p).data();
+    nSeedHits_ = 0;
+    nWalkHits_ = 0;
+    nTreeSearches_ = 0;
+    label nOutside = 0;
+    const vector* x = p.x();
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        cells[i] = findCell(x[i], cells[i]);
+        if (cells[i] < 0) ++nOutside;
+    }
+    return nOutside;
+}
+
+
 // ************************************************************************* //

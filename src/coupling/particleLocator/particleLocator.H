@@ -16,8 +16,11 @@ Description
     Containment uses the same cell decomposition as polyMesh::findCell
     (CELL_TETS), so the results agree with mesh.findCell.
 
-    Seeds are indexed by particle index: after particleStore::reorder()
-    or removals a seed may be wrong, which only costs a tree search.
+    Located as a store, the cells are the particle field "cell" (declared
+    by the first locate), which follows the particles through insertion,
+    removal and reordering, so every seed is the particle's own last cell
+    (new particles start at -1, a tree search). Located as plain points,
+    the seeds are indexed by position in the list.
     The octree is built on the first tree search.
 
 Usage
@@ -110,11 +113,18 @@ public:
         //  number of points outside the mesh.
         label locate(const vector* x, const label n, labelList& cells) const;
 
-        //- Locate the owned particles of a store
+        //- Locate the owned particles of a store, seeds by index
         label locate(const dem::particleStore& p, labelList& cells) const
         {
             return locate(p.x(), p.nOwned(), cells);
         }
+
+        //- The particle field "cell" of a store (declared if absent)
+        static dem::particleField<label>& cellField(dem::particleStore& p);
+
+        //- Locate the owned particles of a store into its cell field
+        //- (its values are the seeds). Returns the number outside the mesh
+        label locate(dem::particleStore& p) const;
 
         // Statistics of the last locate()
 

@@ -8,6 +8,7 @@
 #include "IStringStream.H"
 #include "OSspecific.H"
 #include "clockTime.H"
+#include "testDragForce.H"
 #include <gtest/gtest.h>
 #include <cstdlib>
 #include <fstream>
@@ -100,7 +101,7 @@ run restartRun(const std::string& text, const fileName& file)
     run r;
     const dictionary dict(dictFrom(text));
     r.cloud.reset(new dem::demCloud(dict, vector(0.5, 0, -9.81)));
-    const demCheckpoint::data d = demCheckpoint::read(file);
+    const demCheckpoint::data d = demCheckpoint::read(file, &r.cloud->particles());
     demCheckpoint::addParticles(d, *r.cloud);
     r.cloud->setTime(d.engine.time, d.engine.step);
     r.ledger = dem::insertionManager::addFunctions
@@ -166,20 +167,20 @@ std::string errorOf(const std::function<void()>& f)
 // Bitwise restart: a run interrupted at step k and restarted from its
 // checkpoint ends with the same particles, bit for bit, as the
 // uninterrupted run.
-void bitwiseRestart(const label k, const label N)
+void bitwiseRestart(const label k, const label N, const std::string& extra = "")
 {
     const fileName dir = tempDir();
-    run A = makeRun(caseDict());
+    run A = makeRun(caseDict("b", extra));
     for (label s = 0; s < k; ++s) A.cloud->step();
     const fileName file = dir/"demState_k.h5";
-    demCheckpoint::write(file, *A.cloud, A.ledger.get(), dictFrom(caseDict()));
+    demCheckpoint::write(file, *A.cloud, A.ledger.get(), dictFrom(caseDict("b", extra)));
 
     // Contacts must be active for the test to mean anything
     const dem::demCloud::engineState s = A.cloud->checkpointState();
     ASSERT_GT(s.pairXi.size(), 10u);
     ASSERT_GT(s.wallXi.size(), 10u);
 
-    run B = restartRun(caseDict(), file);
+    run B = restartRun(caseDict("b", extra), file);
     expectSameParticles(*A.cloud, *B.cloud);
     {
         dictionary fa, fb;
@@ -209,6 +210,49 @@ TEST(checkpoint, bitwiseRestart)
 TEST(checkpoint, bitwiseRestartShortHorizon)
 {
     bitwiseRestart(1500, 1600);
+}
+
+// With non-contact forces (implicit drag): their fields (Su, Sp, impulse)
+// are saved and the restart stays bitwise
+TEST(checkpoint, bitwiseRestartWithParticleForces)
+{
+    bitwiseRestart
+    (
+        1500, 1800,
+        " particleForces { testDrag { Uf (0.02 0 0.05); mu 1.8e-5; rho 1.2; }"
+        " buoyancy { rhoFluid 1.2; } }"
+    );
+}
+
+// A field a model declares with the restart flag is saved and read back;
+// a file without it gives the field's default
+TEST(checkpoint, declaredRestartField)
+{
+    const fileName dir = tempDir();
+    run A = makeRun(caseDict());
+    dem::particleStore& p = A.cloud->particles();
+    auto& q = p.addField<vector>("charge", "C", dem::fieldFlag::restart, 0);
+    for (label i = 0; i < p.nOwned(); ++i) q.values()[i] = vector(p.id()[i], 1, -1);
+    demCheckpoint::write(dir/"a.h5", *A.cloud, A.ledger.get(), dictFrom(caseDict()));
+
+    run B = makeRun(caseDict(), false);
+    B.cloud->particles().addField<vector>("charge", "C", dem::fieldFlag::restart, 0);
+    const demCheckpoint::data d = demCheckpoint::read(dir/"a.h5", &B.cloud->particles());
+    demCheckpoint::addParticles(d, *B.cloud);
+    const dem::particleStore& b = B.cloud->particles();
+    ASSERT_EQ(b.nOwned(), p.nOwned());
+    const auto& qb = const_cast<dem::particleStore&>(b).field<vector>("charge");
+    for (label i = 0; i < b.nOwned(); ++i)
+    {
+        EXPECT_EQ(qb.values()[i], vector(b.id()[i], 1, -1)) << i;
+    }
+
+    run C = makeRun(caseDict());
+    demCheckpoint::write(dir/"c.h5", *C.cloud, C.ledger.get(), dictFrom(caseDict()));
+    const demCheckpoint::data e = demCheckpoint::read(dir/"c.h5", &B.cloud->particles());
+    const auto& qe = const_cast<dem::particleStore&>(e.particles).field<vector>("charge");
+    ASSERT_EQ(qe.size(), size_t(e.size()));
+    for (const vector& v : qe.values()) EXPECT_EQ(v, vector::zero);
 }
 
 

@@ -6,6 +6,7 @@
 #include "lagrangianCloudWriter.H"
 #include "vtkCloudWriter.H"
 #include "cloudReader.H"
+#include <numeric>
 #include "demCloud.H"
 #include "IOField.H"
 #include "IStringStream.H"
@@ -336,6 +337,39 @@ TEST(particleLocator, matchesFindCellAndUsesSeeds)
     {
         EXPECT_EQ(cells[i], mesh.findCell(p.x()[i]));
     }
+}
+
+
+// The cell as a particle field: it follows removal and reordering, so
+// every particle still inside its cell is a seed hit after them
+TEST(particleLocator, cellFieldFollowsTheParticles)
+{
+    testCase c("ascii", "off", 20, 10, 5);
+    const polyMesh& mesh = *c.mesh;
+    dem::particleStore p;
+    fill(p, 2000);
+    particleLocator locator(mesh);
+    const label nOut = locator.locate(p);
+    const dem::particleField<label>& cell = particleLocator::cellField(p);
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        EXPECT_EQ(cell.values()[i], mesh.findCell(p.x()[i])) << i;
+    }
+    for (label k = 0; k < 100; ++k) p.remove(3*k);
+    labelList order(p.nOwned());
+    for (label k = 0; k < order.size(); ++k) order[k] = (7*k + 3) % order.size();
+    ASSERT_EQ(std::gcd(label(7), label(order.size())), 1) << "not a permutation";
+    p.reorder(order);
+    const label nOut2 = locator.locate(p);
+    label nIn = 0;
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        EXPECT_EQ(cell.values()[i], mesh.findCell(p.x()[i])) << i;
+        nIn += (cell.values()[i] >= 0);
+    }
+    EXPECT_LE(nOut2, nOut);
+    EXPECT_EQ(locator.nSeedHits(), nIn);
+    EXPECT_EQ(locator.nWalkHits(), 0);
 }
 
 
