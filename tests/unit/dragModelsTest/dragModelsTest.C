@@ -338,6 +338,34 @@ TEST(dragLaws, diameterRatios)
 }
 
 
+TEST(dragLaws, documentTable)
+{
+    // The table of F in doc/coupling.md (3 significant digits)
+    const std::vector<std::pair<std::string, std::vector<scalar>>> table
+    {
+        {"SchillerNaumann",    {3.20, 19.2, 2.02, 10.1, 1.29, 5.35}},
+        {"WenYu",              {32.6, 129, 7.42, 29.4, 1.69, 6.68}},
+        {"Gidaspow",           {31.9, 92.0, 9.53, 36.3, 1.69, 6.68}},
+        {"DiFelice",           {30.0, 90.1, 7.30, 25.4, 1.77, 7.14}},
+        {"KochHill",           {38.0, 86.7, 11.2, 24.6, 2.60, 8.29}},
+        {"BeetstraVanDerHoef", {37.9, 89.8, 11.8, 30.7, 2.50, 8.55}}
+    };
+    for (const auto& [name, values] : table)
+    {
+        auto law = makeLaw(name);
+        label k = 0;
+        for (const scalar alpha : {0.4, 0.6, 0.9})
+        {
+            for (const scalar Re : {1.0, 100.0})
+            {
+                expectRel(law->F(Re, alpha), values[k++], 5e-3,
+                    name + " table entry " + std::to_string(k));
+            }
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Limits * * * * * * * * * * * * * * * * * //
 
 TEST(dragLimits, StokesAndSingleParticle)
