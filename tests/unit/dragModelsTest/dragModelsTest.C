@@ -358,8 +358,9 @@ TEST(dragLaws, documentTable)
         {
             for (const scalar Re : {1.0, 100.0})
             {
-                expectRel(law->F(Re, alpha), values[k++], 5e-3,
+                expectRel(law->F(Re, alpha), values[k], 5e-3,
                     name + " table entry " + std::to_string(k));
+                ++k;
             }
         }
     }
