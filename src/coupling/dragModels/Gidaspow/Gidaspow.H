@@ -32,7 +32,8 @@ Description
     (Ergun 15 % higher; the ratio depends on Re).
 
     Validity: Ergun's equation is a fit of packed-bed pressure drops
-    (\f$\alpha\f$ from about 0.36 to 0.8, all Re); the law is the common
+    (\f$\alpha\f$ about 0.35 to 0.5, all Re), which Gidaspow extends to
+    \f$\alpha\f$ = 0.8; the law is the common
     choice for bubbling beds of Geldart B and D particles. The jump can
     make a bed at \f$\alpha\f$ near 0.8 chatter; DiFelice or
     BeetstraVanDerHoef are continuous.

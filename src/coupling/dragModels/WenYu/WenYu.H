@@ -14,9 +14,11 @@ Group
     grpDragModels
 
 Description
-    Drag of Wen & Yu (1966): the single-sphere drag of the superficial
-    Reynolds number times the voidage function \f$\alpha^{-4.65}\f$ of the
-    superficial velocity, in the two-fluid form of Gidaspow (1994),
+    Drag of Wen & Yu (1966): the single-sphere drag at the superficial
+    velocity times the voidage function \f$\alpha^{-3.65}\f$ (Wen and
+    Yu's \f$\alpha^{-4.65}\f$ applies to the total fluid force, of which
+    the drag of formulation A is \f$\alpha\f$ times), in the two-fluid
+    form of Gidaspow (1994),
     \f[
         \beta = \frac{3}{4} C_d \frac{\alpha\phi\rho U_r}{d}\alpha^{-2.65},
         \qquad
