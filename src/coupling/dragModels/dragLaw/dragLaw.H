@@ -30,7 +30,9 @@ Description
     implicit coefficient \f$K = 3\pi\mu d\,\alpha F\f$ (divided by
     \f$\alpha\f$ for formulation B) after limiting \f$\alpha\f$, one
     particle at a time or in a loop over arrays in which the correlation is
-    inlined: one virtual call per batch, none per particle.
+    inlined: one virtual call per batch, none per particle. (Measured by
+    dragBench: the dispatch is within noise of the cost, which is that of
+    the correlations' powers and logarithms, 10-50 ns per particle.)
 
 \*---------------------------------------------------------------------------*/
 
