@@ -21,6 +21,10 @@ Description
     solved by bisection (relative width 1e-12) and compared with the Stokes
     velocity (1 %) at Re ~ 4e-5, and at Re ~ 1e2 with the solution of the
     law's own Cd(Re) Re^2 = 4/3 Ar, also by bisection (1e-9).
+    Uniform beds: Gidaspow's fixed-bed pressure drop is Ergun's equation in
+    both formulations, and a suspension settling under Wen-Yu's law with
+    the library's pressure force has the same slip in A and B and follows
+    Richardson & Zaki's alpha^4.65 (1 %).
 
 \*---------------------------------------------------------------------------*/
 
@@ -588,6 +592,70 @@ TEST(dragTerminalVelocity, ModerateReCdBalance)
         EXPECT_GT(Re, 50) << name;
         EXPECT_LT(Re, 1000) << name;
         EXPECT_NEAR(v/(Re*muG/(rhoG*d)), 1, 1e-9) << name;
+    }
+}
+
+
+// * * * * * * * * * * * * * Uniform beds, A and B * * * * * * * * * * * * * //
+
+TEST(dragUniformBed, fixedBedPressureDropIsErgun)
+{
+    // Fixed uniform bed, superficial velocity U: the gas momentum balance
+    // is -alpha dp/dz = n K_A U/alpha (A) or -dp/dz = n K_B U/alpha (B),
+    // n = phi/Vp; Gidaspow below 0.8 must give Ergun's equation
+    const scalar alpha = 0.42, phi = 1 - alpha, d = 1e-3;
+    for (const auto form : {dragModel::formulation::A, dragModel::formulation::B})
+    {
+        auto law = makeLaw("Gidaspow", form);
+        for (const scalar U : {0.05, 0.3, 1.2})
+        {
+            const scalar Ur = U/alpha;
+            const scalar f = phi/volume(d)*law->K(rhoG, muG, d, alpha, Ur)*Ur;
+            const scalar dpdz =
+                form == dragModel::formulation::A ? f/alpha : f;
+            const scalar ergun =
+                150*sqr(phi)*muG*U/(pow3(alpha)*sqr(d))
+              + 1.75*phi*rhoG*sqr(U)/(pow3(alpha)*d);
+            expectRel(dpdz, ergun, 1e-12, "Ergun at U " + std::to_string(U));
+        }
+    }
+}
+
+
+TEST(dragUniformBed, settlingIsRichardsonZaki)
+{
+    // Homogeneous suspension at rest on average: the pressure gradient
+    // carries the mixture weight, grad p = (phi rho_p + alpha rho) g. The
+    // particle balance with the library's pressure force gives the same
+    // slip in A and B, and Wen-Yu's law the Richardson-Zaki settling
+    // U = v_Stokes alpha^4.65 in the viscous regime (1 %)
+    const scalar d = 2e-6;
+    const vector g(0, 0, -gMag);
+    const scalar vStokes = (rhoP - rhoG)*gMag*sqr(d)/(18*muG);
+    for (const scalar alpha : {0.5, 0.7, 0.9})
+    {
+        const vector gradp = ((1 - alpha)*rhoP + alpha*rhoG)*g;
+        scalar UrOf[2];
+        for (const auto form : {dragModel::formulation::A, dragModel::formulation::B})
+        {
+            auto law = makeLaw("WenYu", form);
+            const scalar Vp = volume(d);
+            const scalar Fp = law->pressureForce(Vp, gradp, rhoG, g).z();
+            // Upward drag of the gas, K Ur, balances weight less Fp
+            const scalar Ur = bisect
+            (
+                [&](scalar v)
+                {
+                    return law->K(rhoG, muG, d, alpha, v)*v + Fp
+                      - rhoP*Vp*gMag;
+                },
+                0, 1, 1e-13
+            );
+            UrOf[form == dragModel::formulation::A ? 0 : 1] = Ur;
+            EXPECT_NEAR(alpha*Ur/(vStokes*std::pow(alpha, 4.65)), 1, 0.01)
+                << "alpha " << alpha;
+        }
+        EXPECT_NEAR(UrOf[0]/UrOf[1], 1, 1e-9) << "alpha " << alpha;
     }
 }
 
