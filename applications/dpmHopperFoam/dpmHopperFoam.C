@@ -87,6 +87,7 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
+        coupling->setDeltaT(runTime);
         ++runTime;
         const label n0 = cloud.particles().nOwned();
         const label nSteps = coupling->evolve(runTime.value());

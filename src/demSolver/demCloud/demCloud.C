@@ -38,6 +38,7 @@ Foam::dem::demCloud::demCloud
     Sp_(nullptr),
     Uhalf_(nullptr),
     impulse_(nullptr),
+    SpTime_(nullptr),
     buildOffset_(0)
 {
     if (skinGiven_)
@@ -94,6 +95,7 @@ void Foam::dem::demCloud::addForce(autoPtr<particleForce>&& f)
         Sp_ = &particles_.addField<scalar>("forceSp", "kg/s", restart | migrate);
         impulse_ =
             &particles_.addField<vector>("forceImpulse", "N s", restart | migrate);
+        SpTime_ = &particles_.addField<scalar>("forceSpTime", "kg", restart | migrate);
         Uhalf_ = &particles_.addField<vector>("Uhalf", "m/s", 0);
     }
     forces_.append(f.ptr());
@@ -106,6 +108,7 @@ void Foam::dem::demCloud::resetForceImpulse()
     if (impulse_)
     {
         std::fill(impulse_->values().begin(), impulse_->values().end(), vector::zero);
+        std::fill(SpTime_->values().begin(), SpTime_->values().end(), scalar(0));
     }
 }
 
@@ -405,6 +408,7 @@ void Foam::dem::demCloud::driftWithForces(const scalar dt)
     const scalar* Sp = Sp_->data();
     vector* Uh = Uhalf_->data();
     vector* J = impulse_->data();
+    scalar* SpT = SpTime_->data();
     scalar maxDx2 = 0;
     for (label i = 0; i < n; ++i)
     {
@@ -412,6 +416,7 @@ void Foam::dem::demCloud::driftWithForces(const scalar dt)
         const vector r = (f[i] + Su[i])/m[i] + g_ - beta*U[i];
         // The forces' impulse: momentum change less contacts and gravity
         J[i] -= m[i]*U[i] + (0.5*dt)*(f[i] + m[i]*g_);
+        SpT[i] += 0.5*dt*Sp[i];
         Uh[i] = U[i] + relaxFactor(beta, 0.5*dt)*r;
         const vector dx = dt*Uh[i];
         maxDx2 = max(maxDx2, magSqr(dx));
@@ -441,12 +446,14 @@ void Foam::dem::demCloud::kickWithForces(const scalar dt)
     const scalar* Sp = Sp_->data();
     const vector* Uh = Uhalf_->data();
     vector* J = impulse_->data();
+    scalar* SpT = SpTime_->data();
     for (label i = 0; i < n; ++i)
     {
         const scalar beta = Sp[i]/m[i];
         const vector r = (f[i] + Su[i])/m[i] + g_ - beta*Uh[i];
         U[i] = Uh[i] + relaxFactor(beta, 0.5*dt)*r;
         J[i] += m[i]*U[i] - (0.5*dt)*(f[i] + m[i]*g_);
+        SpT[i] += 0.5*dt*Sp[i];
         w[i] += (0.5*dt/I[i])*(t[i] - tOld[i]);
     }
 }

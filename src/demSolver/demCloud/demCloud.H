@@ -34,7 +34,8 @@ Description
     after the contacts. The impulse the forces gave each particle (its
     momentum change less the contact and gravity impulses, the trapezoidal
     contact impulse being velocity Verlet's) is summed in the particle
-    field forceImpulse [N s] for the momentum exchange with a gas.
+    field forceImpulse [N s] for the momentum exchange with a gas, and the
+    time integral of Sp (trapezoidal) in forceSpTime [kg].
 
     The time step is timeStep, or the smallest collision time divided by
     collisionTimeRatio. The collision time is taken over every phase pair
@@ -204,6 +205,8 @@ private:
     particleField<scalar>* Sp_;
     particleField<vector>* Uhalf_;
     particleField<vector>* impulse_;
+    //- Integral of Sp over time since resetForceImpulse() [kg]
+    particleField<scalar>* SpTime_;
 
     //- Builds before this cloud's search existed (restart): the reorder
     //  counter is search_.nBuilds() + buildOffset_
@@ -289,7 +292,8 @@ public:
 
         const PtrList<particleForce>& forces() const { return forces_; }
 
-        //- Zero the forces' impulse field (start of a fluid step)
+        //- Zero the forces' impulse and Sp-time fields (start of a fluid
+        //- step)
         void resetForceImpulse();
 
         PtrList<cloudFunction>& functions() { return functions_; }

@@ -9,7 +9,9 @@ Description
     the current time to the end of the fluid step.
 
     Available: none (granular flow, no fluid solved: the mesh serves as
-    domain, patch source and output frame, at no cost).
+    domain, patch source and output frame, at no cost); oneWay and twoWay
+    (a gas solved by the volume-averaged Navier-Stokes equations, see
+    vansCoupling).
 
 SourceFiles
     gasCouplingModel.C
@@ -20,6 +22,7 @@ SourceFiles
 
 #include "demCloud.H"
 #include "fvMesh.H"
+#include "Time.H"
 #include "runTimeSelectionTables.H"
 
 namespace Foam
@@ -63,6 +66,10 @@ public:
 
     //- Advance cloud (and gas) to tEnd; returns the DEM steps taken
     virtual label evolve(const scalar tEnd) = 0;
+
+    //- Adjust the fluid step before it is taken (Courant limit of a gas);
+    //- a granular run keeps controlDict's deltaT
+    virtual void setDeltaT(Time& runTime) const {}
 };
 
 } // End namespace Foam

@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::vansCoupling
+
+Description
+    CFD-DEM coupling with a gas solved by the volume-averaged Navier-Stokes
+    equations (vansGas); the base of the oneWay and twoWay models.
+
+    Each fluid step (controlDict deltaT, adjustable by a Courant limit):
+      1. particles -> mesh: every particle is located (its cell field,
+         walking from its last cell) and the gas fraction is
+         alpha = max(1 - alpha_p, alphaMin), alpha_p the solid volume
+         fraction of the cell (the particle's volume to its cell; clipped
+         cells counted and reported);
+      2. gas -> particles: the gas velocity, gas fraction and pressure
+         gradient in the particle's cell, and the particle's size relative
+         to the local Sauter mean, into particle fields, frozen over the
+         step (gasParticleForce);
+      3. the DEM sub-cycles whole steps to the end of the fluid step; the
+         gas force (drag law + the formulation's pressure force) acts
+         inside the integrator with the current particle velocity;
+      4. the particles are located and alpha updated again, and (twoWay)
+         each particle's impulse from the gas over the step, divided by
+         the fluid step, and its time-averaged implicit coefficient are
+         summed per cell into Fp [N/m^3] and Ksl [kg/(m^3 s)]: the gas
+         loses, at U = U*, exactly the momentum the particles gained (the
+         log prints both sums);
+      5. the gas advances one PIMPLE step (vansGas).
+    oneWay: the gas is solved with alpha = 1 and no exchange (it does not
+    feel the particles); the particles feel it, with their own solid
+    fraction in the drag law.
+
+    Formulations (formulation A | B; Zhou et al. 2010, J. Fluid Mech.
+    661, set II / set I): the particles feel the drag of A plus
+    -V_p grad P (A), or the drag of A divided by alpha plus -rho V_p g
+    (B) (see dragModel). The gas momentum equation carries -grad p and
+    the particles' total gas force, so that momentum is exchanged exactly;
+    in A this is -alpha grad p - f_drag up to the difference between
+    sum(V_p grad P)/V_cell and (1 - alpha) grad P.
+
+Usage
+    In demProperties:
+    \table
+        Property      | Description                           | Required | Default
+        gasCoupling   | oneWay or twoWay                      | yes      |
+        formulation   | A or B                                | no       | A
+        drag          | drag law (see dragModel)              | yes      |
+        alphaMin      | lower limit of the gas fraction, in (0, 1) | no  | 0.3
+    \endtable
+    \verbatim
+    gasCoupling twoWay;
+    twoWayCoeffs
+    {
+        formulation A;
+        drag        Gidaspow;
+        alphaMin    0.3;
+    }
+    \endverbatim
+    The case needs 0/U and 0/p (kinematic, [m^2/s^2]),
+    constant/transportProperties (rho, nu) and a PIMPLE dictionary in
+    system/fvSolution; controlDict's adjustTimeStep, maxCo and maxDeltaT
+    adjust the fluid step.
+
+SourceFiles
+    vansCoupling.C
+\*---------------------------------------------------------------------------*/
+#ifndef vansCoupling_H
+#define vansCoupling_H
+
+#include "gasCouplingModel.H"
+#include "vansGas.H"
+#include "dragModel.H"
+#include "particleLocator.H"
+
+namespace Foam
+{
+
+class vansCoupling
+:
+    public gasCouplingModel
+{
+    const bool twoWay_;
+    vansGas gas_;
+    autoPtr<dragModel> drag_;
+    particleLocator locator_;
+    dem::particleField<vector>& gasU_;
+    dem::particleField<scalar>& gasAlpha_;
+    dem::particleField<vector>& gasGradP_;
+    dem::particleField<scalar>& gasY_;
+
+    //- Cells whose gas fraction was clipped at alphaMin (last update)
+    label nClipped_;
+    //- Particles outside the mesh (last locate)
+    label nOutside_;
+
+    //- Locate the particles and set the gas fraction
+    void updateVoidFraction();
+
+    //- Gas quantities to the particle fields
+    void interpolateToParticles();
+
+    //- Particles' impulses and coefficients to Fp and Ksl; the balance
+    void exchangeMomentum(const scalar dtFluid);
+
+public:
+
+    vansCoupling
+    (
+        const dictionary& dict,
+        const fvMesh& mesh,
+        dem::demCloud& cloud,
+        const bool twoWay
+    );
+
+    label evolve(const scalar tEnd) override;
+
+    void setDeltaT(Time& runTime) const override;
+
+    const vansGas& gas() const { return gas_; }
+};
+
+} // End namespace Foam
+
+#endif

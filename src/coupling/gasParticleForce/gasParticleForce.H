@@ -1,0 +1,75 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::gasParticleForce
+
+Description
+    The force of the gas on every particle of a CFD-DEM run, through the
+    engine's particleForce seam: drag by the selected dragModel plus the
+    pressure force of the formulation (A: -V_p grad P; B: -rho V_p g),
+    \f[
+        F = K (u - v) + F_p, \quad S_u = K u + F_p, \quad S_p = K,
+    \f]
+    with K from the drag law at the particle's gas fraction, slip speed
+    and relative size y = d/<d>. The gas quantities at the particle are
+    particle fields, interpolated once per fluid step (frozen over its DEM
+    sub-steps) by the coupling model: gasU [m/s], gasAlpha, gasGradP
+    [Pa/m], gasY; a particle not located in the mesh (cell -1, e.g.
+    inserted during the step) feels no gas force until it is located.
+    K is evaluated with the particle's current (predicted) velocity at
+    every DEM step.
+
+SourceFiles
+    gasParticleForce.C
+\*---------------------------------------------------------------------------*/
+#ifndef gasParticleForce_H
+#define gasParticleForce_H
+
+#include "particleForce.H"
+#include "dragModel.H"
+
+namespace Foam
+{
+
+class gasParticleForce
+:
+    public dem::particleForce
+{
+    const dragModel& drag_;
+    const scalar rho_;
+    const scalar mu_;
+    const vector g_;
+    const dem::particleField<vector>& gasU_;
+    const dem::particleField<scalar>& gasAlpha_;
+    const dem::particleField<vector>& gasGradP_;
+    const dem::particleField<scalar>& gasY_;
+    const dem::particleField<label>& cell_;
+
+public:
+
+    //- Construct on the store's gas fields (declared by the coupling)
+    gasParticleForce
+    (
+        const dragModel& drag,
+        const scalar rho,
+        const scalar mu,
+        const vector& g,
+        dem::particleStore& p
+    );
+
+    dem::forceSuSp calcCoupled
+    (
+        const dem::particleStore& p,
+        const label i
+    ) const override;
+
+    void addCoupled
+    (
+        const dem::particleStore& p,
+        vector* Su,
+        scalar* Sp
+    ) const override;
+};
+
+} // End namespace Foam
+
+#endif

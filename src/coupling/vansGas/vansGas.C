@@ -1,0 +1,236 @@
+#include "vansGas.H"
+#include "IOdictionary.H"
+#include "fvm.H"
+#include "fvc.H"
+#include "fvMatrices.H"
+#include "constrainHbyA.H"
+#include "constrainPressure.H"
+#include "adjustPhi.H"
+#include "findRefCell.H"
+#include "zeroGradientFvPatchFields.H"
+
+namespace
+{
+Foam::IOdictionary transportDict(const Foam::fvMesh& mesh)
+{
+    return Foam::IOdictionary
+    (
+        Foam::IOobject
+        (
+            "transportProperties", mesh.time().constant(), mesh,
+            Foam::IOobject::MUST_READ, Foam::IOobject::NO_WRITE
+        )
+    );
+}
+
+Foam::dimensionedScalar readPositive
+(
+    const Foam::dictionary& dict,
+    const Foam::word& name,
+    const Foam::dimensionSet& dims
+)
+{
+    Foam::dimensionedScalar v(name, dims, dict);
+    if (!(v.value() > 0) || v.value() > 1e30)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Gas property '" << name << "' = " << v.value()
+            << " must be positive and finite" << Foam::exit(Foam::FatalIOError);
+    }
+    return v;
+}
+}
+
+
+Foam::vansGas::vansGas(const fvMesh& mesh, const vector& g)
+:
+    mesh_(mesh),
+    rho_(readPositive(transportDict(mesh), "rho", dimDensity)),
+    nu_(readPositive(transportDict(mesh), "nu", dimViscosity)),
+    g_("g", dimAcceleration, g),
+    pimple_(const_cast<fvMesh&>(mesh)),
+    U_
+    (
+        IOobject
+        (
+            "U", mesh.time().timeName(), mesh,
+            IOobject::MUST_READ, IOobject::AUTO_WRITE
+        ),
+        mesh
+    ),
+    p_
+    (
+        IOobject
+        (
+            "p", mesh.time().timeName(), mesh,
+            IOobject::MUST_READ, IOobject::AUTO_WRITE
+        ),
+        mesh
+    ),
+    phi_
+    (
+        IOobject
+        (
+            "phi", mesh.time().timeName(), mesh,
+            IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE
+        ),
+        fvc::flux(U_)
+    ),
+    alpha_
+    (
+        IOobject
+        (
+            "alpha", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    Ksl_
+    (
+        IOobject
+        (
+            "Ksl", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimDensity/dimTime, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    Fp_
+    (
+        IOobject
+        (
+            "Fp", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimForce/dimVolume, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    Ustar_("Ustar", U_),
+    pRefCell_(0),
+    pRefValue_(0),
+    cumulativeContErr_(0)
+{
+    if (U_.dimensions() != dimVelocity)
+    {
+        FatalErrorInFunction
+            << U_.objectPath() << " must be a velocity [m/s]" << exit(FatalError);
+    }
+    if (p_.dimensions() != dimPressure/dimDensity)
+    {
+        FatalErrorInFunction
+            << p_.objectPath() << " must be the kinematic pressure [m^2/s^2]"
+            << " (dimensions [0 2 -2 0 0 0 0])" << exit(FatalError);
+    }
+    alpha_.oldTime();
+    setRefCell(p_, pimple_.dict(), pRefCell_, pRefValue_);
+    mesh_.setFluxRequired(p_.name());
+}
+
+
+Foam::scalar Foam::vansGas::CourantNumber() const
+{
+    const scalarField sumPhi(fvc::surfaceSum(mag(phi_))().primitiveField());
+    return 0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
+}
+
+
+void Foam::vansGas::solve()
+{
+    volVectorField& U = U_;
+    volScalarField& p = p_;
+    surfaceScalarField& phi = phi_;
+    const volScalarField& alpha = alpha_;
+    const surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
+    const surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);
+    const volScalarField alphaNu("alphaNu", alpha*nu_);
+
+    // Exchange: -Ksl/rho (U - U*) - Fp/rho; the explicit part as a force
+    // field on the fluxes (as the pressure gradient), the implicit in A
+    const volScalarField KbyRho("KbyRho", Ksl_/rho_);
+    const volVectorField Fexplicit("Fexplicit", (Ksl_*Ustar_ - Fp_)/rho_);
+
+    while (pimple_.loop())
+    {
+        fvVectorMatrix UEqn
+        (
+            fvm::ddt(alpha, U) + fvm::div(alphaPhi, U)
+          - fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi), U)
+          - fvm::laplacian(alphaNu, U)
+          - fvc::div(alphaNu*dev2(T(fvc::grad(U))))
+          + fvm::Sp(KbyRho, U)
+        );
+        UEqn.relax();
+
+        const volScalarField rAU(1.0/UEqn.A());
+        const surfaceScalarField rAUf("Dp", fvc::interpolate(rAU));
+        const surfaceScalarField phiForces
+        (
+            fvc::flux(rAU*Fexplicit) + rAUf*alphaf*(g_ & mesh_.Sf())
+        );
+
+        if (pimple_.momentumPredictor())
+        {
+            Foam::solve
+            (
+                UEqn
+             ==
+                fvc::reconstruct(phiForces/rAUf - fvc::snGrad(p)*mesh_.magSf())
+            );
+        }
+
+        while (pimple_.correct())
+        {
+            const volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+            surfaceScalarField phiHbyA
+            (
+                "phiHbyA",
+                fvc::flux(HbyA) + alphaf*rAUf*fvc::ddtCorr(U, phi)
+            );
+            if (p.needReference())
+            {
+                adjustPhi(phiHbyA, U, p);
+            }
+            phiHbyA += phiForces;
+            constrainPressure(p, U, phiHbyA, rAUf);
+
+            while (pimple_.correctNonOrthogonal())
+            {
+                fvScalarMatrix pEqn
+                (
+                    fvm::laplacian(alphaf*rAUf, p)
+                 ==
+                    fvc::ddt(alpha) + fvc::div(alphaf*phiHbyA)
+                );
+                pEqn.setReference(pRefCell_, pRefValue_);
+                pEqn.solve(mesh_.solver(p.select(pimple_.finalInnerIter())));
+
+                if (pimple_.finalNonOrthogonalIter())
+                {
+                    phi = phiHbyA - pEqn.flux()/alphaf;
+                    p.relax();
+                    U = HbyA
+                      + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaf)/rAUf);
+                    U.correctBoundaryConditions();
+                }
+            }
+        }
+    }
+
+    // Continuity error of the gas: ddt(alpha) + div(alpha phi)
+    const volScalarField contErr(fvc::ddt(alpha) + fvc::div(alphaf*phi));
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar sumLocal =
+        dt*gSum(mag(contErr.primitiveField())*mesh_.V().field())
+       /gSum(mesh_.V().field());
+    const scalar global =
+        dt*gSum(contErr.primitiveField()*mesh_.V().field())
+       /gSum(mesh_.V().field());
+    cumulativeContErr_ += global;
+    Info<< "    gas continuity errors: sum local = " << sumLocal
+        << ", global = " << global << ", cumulative = " << cumulativeContErr_
+        << endl;
+}
