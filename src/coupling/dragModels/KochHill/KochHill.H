@@ -135,7 +135,8 @@ public:
             {
                 F0 = 10*phi/(alpha*alpha*alpha);
             }
-            const scalar F3 = 0.0673 + 0.212*phi + 0.0232/std::pow(alpha, 5);
+            const scalar a2 = alpha*alpha;
+            const scalar F3 = 0.0673 + 0.212*phi + 0.0232/(a2*a2*alpha);
             return alpha*(F0 + 0.5*F3*Re);
         }
 };
