@@ -622,6 +622,28 @@ TEST(dragUniformBed, fixedBedPressureDropIsErgun)
 }
 
 
+TEST(dragUniformBed, denseStokesLimitIsCarmanKozeny)
+{
+    // Creeping flow through a fixed bed: the lattice-Boltzmann laws tend to
+    // Carman-Kozeny, -dp/dz = 180 mu U phi^2/(alpha^3 d^2): KochHill's F0
+    // is that law for phi >= 0.4; Beetstra's adds its 1 + 1.5 sqrt(phi)
+    // Stokes term, 6.3, 2.6 and 0.9 % more at phi = 0.4, 0.5, 0.6
+    const scalar d = 1e-3, U = 1e-6;
+    auto kh = makeLaw("KochHill");
+    auto bvk = makeLaw("BeetstraVanDerHoef");
+    for (const scalar phi : {0.4, 0.5, 0.6})
+    {
+        const scalar alpha = 1 - phi, Ur = U/alpha;
+        const scalar ck = 180*muG*U*sqr(phi)/(pow3(alpha)*sqr(d));
+        const scalar n = phi/volume(d);
+        expectRel(n*kh->K(rhoG, muG, d, alpha, Ur)*Ur/alpha, ck, 1e-4,
+            "KochHill at phi " + std::to_string(phi));
+        expectRel(n*bvk->K(rhoG, muG, d, alpha, Ur)*Ur/alpha, ck, 0.065,
+            "Beetstra at phi " + std::to_string(phi));
+    }
+}
+
+
 TEST(dragUniformBed, settlingIsRichardsonZaki)
 {
     // Homogeneous suspension at rest on average: the pressure gradient
