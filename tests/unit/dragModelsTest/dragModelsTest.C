@@ -429,12 +429,14 @@ TEST(dragLimits, alphaMinLimiting)
         0.35
     );
 
-    // The batch counts the limited gas fractions
-    const scalarList d(4, dTest), Ur(4, 0.5);
-    const scalarList alpha({0.2, 0.5, 1.01, 1.0});
-    scalarList K(4);
+    // The batch counts the gas fractions raised to alphaMin (not those
+    // capped at 1)
+    const scalarList d(5, dTest), Ur(5, 0.5);
+    const scalarList alpha({0.2, 0.5, 1.01, 1.0, 0.39});
+    scalarList K(5);
     EXPECT_EQ(law->K(rhoG, muG, d, alpha, Ur, scalarList(), K), 2);
     EXPECT_EQ(K[0], law->K(rhoG, muG, dTest, 0.4, 0.5));
+    EXPECT_EQ(K[2], law->K(rhoG, muG, dTest, 1.0, 0.5));
 }
 
 

@@ -127,7 +127,7 @@ public:
         }
 
         //- Implicit coefficients K [kg/s] of many particles; returns the
-        //  number of limited gas fractions
+        //  number of gas fractions raised to alphaMin
         label K
         (
             const scalar rho,
@@ -158,7 +158,7 @@ public:
             for (label i = 0; i < n; ++i)
             {
                 const scalar a = limitAlpha(alpha[i]);
-                nLimited += (a != alpha[i]);
+                nLimited += (alpha[i] < alphaMin_);
                 K[i] = Klimited
                 (
                     rho, mu, d[i], a, magUr[i], mono ? 1 : y[i]

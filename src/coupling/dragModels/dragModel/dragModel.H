@@ -284,7 +284,8 @@ public:
 
         //- Implicit coefficients K [kg/s] of many particles. y may be
         //  empty (monodisperse: y = 1). Returns how many gas fractions were
-        //  limited (below alphaMin or above 1).
+        //  below alphaMin (raised to it); those above 1 (an overshoot of
+        //  the interpolation) are capped at 1 without being counted.
         virtual label K
         (
             const scalar rho,
