@@ -72,7 +72,10 @@ int main(int argc, char* argv[])
     {
         IStringStream is("drag " + name + ";");
         const dictionary dict(is);
-        autoPtr<dragModel> law(dragModel::New(dict));
+        autoPtr<dragModel> law
+        (
+            dragModel::New(dict, dragModel::formulation::A)
+        );
 
         scalar check = 0;
         double t0 = cpuSeconds();

@@ -442,6 +442,11 @@ TEST(dragLimits, alphaMinLimiting)
 
 TEST(dragLimits, formulationB)
 {
+    EXPECT_TRUE(dragModel::formulationNames["A"] == dragModel::formulation::A);
+    EXPECT_TRUE(dragModel::formulationNames["B"] == dragModel::formulation::B);
+    EXPECT_EQ(makeLaw("WenYu", dragModel::formulation::B)->form(),
+              dragModel::formulation::B);
+
     for (const auto& name : allLaws)
     {
         auto A = makeLaw(name, dragModel::formulation::A);
@@ -694,7 +699,7 @@ void expectFatal(const std::string& dictText, const std::string& keyword)
 {
     try
     {
-        dragModel::New(makeDict(dictText));
+        dragModel::New(makeDict(dictText), dragModel::formulation::A);
         ADD_FAILURE() << "no error for: " << dictText;
     }
     catch (const Foam::error& err)
@@ -729,7 +734,14 @@ TEST(dragBadInput, alphaMinRange)
             "alphaMin"
         );
     }
-    EXPECT_NO_THROW(dragModel::New(makeDict("drag DiFelice; alphaMin 0.05;")));
+    EXPECT_NO_THROW
+    (
+        dragModel::New
+        (
+            makeDict("drag DiFelice; alphaMin 0.05;"),
+            dragModel::formulation::A
+        )
+    );
 }
 
 

@@ -205,11 +205,13 @@ public:
         void operator=(const dragModel&) = delete;
 
 
-    //- Select by keyword drag (or dragModel) of the coupling dictionary
+    //- Select by keyword drag (or dragModel) of the coupling dictionary,
+    //  for the formulation the coupling has read (its keyword formulation;
+    //  formulationNames converts it)
     static autoPtr<dragModel> New
     (
         const dictionary& dict,
-        const formulation form = formulation::A
+        const formulation form
     );
 
 
