@@ -43,8 +43,8 @@ Description
         \min(\max(\alpha, \alpha_{min}), 1)\f$ before anything is computed;
       - the Reynolds number above;
       - the per-particle implicit coefficient \f$K\f$ [kg/s] with
-        \f$\mathbf{F}_d = K(\mathbf{u} - \mathbf{v})\f$, which the force
-        seam of the engine consumes as the implicit part (like the Sp of
+        \f$\mathbf{F}_d = K(\mathbf{u} - \mathbf{v})\f$, meant for the
+        engine's force seam as the implicit part (like the Sp of
         OpenFOAM's forceSuSp; the explicit part is \f$K\mathbf{u}\f$):
         \f[
             K_A = 3\pi\mu d\,\alpha F(Re, \alpha, y),\qquad
@@ -96,8 +96,8 @@ Usage
         <law>Coeffs | Sub-dictionary of the law's own entries (may also hold alphaMin) | no | empty
     \endtable
 
-    The default alphaMin = 0.3 lies below random close packing (0.36), so
-    that physical packings are never limited; the limit guards the laws'
+    The default alphaMin = 0.3 lies below the gas fraction of random close
+    packing (0.36), so that physical packings are never limited; the limit guards the laws'
     \f$\alpha^{-n}\f$ against void fractions of a coarse mesh.
 
     Example:
