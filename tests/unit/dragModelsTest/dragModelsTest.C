@@ -429,17 +429,24 @@ TEST(dragLimits, alphaMinLimiting)
         0.35
     );
 
-    // The batch counts the limited gas fractions
-    const scalarList d(4, dTest), Ur(4, 0.5);
-    const scalarList alpha({0.2, 0.5, 1.01, 1.0});
-    scalarList K(4);
+    // The batch counts the gas fractions raised to alphaMin (not those
+    // capped at 1)
+    const scalarList d(5, dTest), Ur(5, 0.5);
+    const scalarList alpha({0.2, 0.5, 1.01, 1.0, 0.39});
+    scalarList K(5);
     EXPECT_EQ(law->K(rhoG, muG, d, alpha, Ur, scalarList(), K), 2);
     EXPECT_EQ(K[0], law->K(rhoG, muG, dTest, 0.4, 0.5));
+    EXPECT_EQ(K[2], law->K(rhoG, muG, dTest, 1.0, 0.5));
 }
 
 
 TEST(dragLimits, formulationB)
 {
+    EXPECT_TRUE(dragModel::formulationNames["A"] == dragModel::formulation::A);
+    EXPECT_TRUE(dragModel::formulationNames["B"] == dragModel::formulation::B);
+    EXPECT_EQ(makeLaw("WenYu", dragModel::formulation::B)->form(),
+              dragModel::formulation::B);
+
     for (const auto& name : allLaws)
     {
         auto A = makeLaw(name, dragModel::formulation::A);
@@ -622,6 +629,28 @@ TEST(dragUniformBed, fixedBedPressureDropIsErgun)
 }
 
 
+TEST(dragUniformBed, denseStokesLimitIsCarmanKozeny)
+{
+    // Creeping flow through a fixed bed: the lattice-Boltzmann laws tend to
+    // Carman-Kozeny, -dp/dz = 180 mu U phi^2/(alpha^3 d^2): KochHill's F0
+    // is that law for phi >= 0.4; Beetstra's adds its 1 + 1.5 sqrt(phi)
+    // Stokes term, 6.3, 2.6 and 0.9 % more at phi = 0.4, 0.5, 0.6
+    const scalar d = 1e-3, U = 1e-6;
+    auto kh = makeLaw("KochHill");
+    auto bvk = makeLaw("BeetstraVanDerHoef");
+    for (const scalar phi : {0.4, 0.5, 0.6})
+    {
+        const scalar alpha = 1 - phi, Ur = U/alpha;
+        const scalar ck = 180*muG*U*sqr(phi)/(pow3(alpha)*sqr(d));
+        const scalar n = phi/volume(d);
+        expectRel(n*kh->K(rhoG, muG, d, alpha, Ur)*Ur/alpha, ck, 1e-4,
+            "KochHill at phi " + std::to_string(phi));
+        expectRel(n*bvk->K(rhoG, muG, d, alpha, Ur)*Ur/alpha, ck, 0.065,
+            "Beetstra at phi " + std::to_string(phi));
+    }
+}
+
+
 TEST(dragUniformBed, settlingIsRichardsonZaki)
 {
     // Homogeneous suspension at rest on average: the pressure gradient
@@ -670,7 +699,7 @@ void expectFatal(const std::string& dictText, const std::string& keyword)
 {
     try
     {
-        dragModel::New(makeDict(dictText));
+        dragModel::New(makeDict(dictText), dragModel::formulation::A);
         ADD_FAILURE() << "no error for: " << dictText;
     }
     catch (const Foam::error& err)
@@ -705,7 +734,14 @@ TEST(dragBadInput, alphaMinRange)
             "alphaMin"
         );
     }
-    EXPECT_NO_THROW(dragModel::New(makeDict("drag DiFelice; alphaMin 0.05;")));
+    EXPECT_NO_THROW
+    (
+        dragModel::New
+        (
+            makeDict("drag DiFelice; alphaMin 0.05;"),
+            dragModel::formulation::A
+        )
+    );
 }
 
 

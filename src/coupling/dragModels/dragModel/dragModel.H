@@ -43,8 +43,8 @@ Description
         \min(\max(\alpha, \alpha_{min}), 1)\f$ before anything is computed;
       - the Reynolds number above;
       - the per-particle implicit coefficient \f$K\f$ [kg/s] with
-        \f$\mathbf{F}_d = K(\mathbf{u} - \mathbf{v})\f$, which the force
-        seam of the engine consumes as the implicit part (like the Sp of
+        \f$\mathbf{F}_d = K(\mathbf{u} - \mathbf{v})\f$, meant for the
+        engine's force seam as the implicit part (like the Sp of
         OpenFOAM's forceSuSp; the explicit part is \f$K\mathbf{u}\f$):
         \f[
             K_A = 3\pi\mu d\,\alpha F(Re, \alpha, y),\qquad
@@ -96,8 +96,8 @@ Usage
         <law>Coeffs | Sub-dictionary of the law's own entries (may also hold alphaMin) | no | empty
     \endtable
 
-    The default alphaMin = 0.3 lies below random close packing (0.36), so
-    that physical packings are never limited; the limit guards the laws'
+    The default alphaMin = 0.3 lies below the gas fraction of random close
+    packing (0.36), so that physical packings are never limited; the limit guards the laws'
     \f$\alpha^{-n}\f$ against void fractions of a coarse mesh.
 
     Example:
@@ -205,11 +205,13 @@ public:
         void operator=(const dragModel&) = delete;
 
 
-    //- Select by keyword drag (or dragModel) of the coupling dictionary
+    //- Select by keyword drag (or dragModel) of the coupling dictionary,
+    //  for the formulation the coupling has read (its keyword formulation;
+    //  formulationNames converts it)
     static autoPtr<dragModel> New
     (
         const dictionary& dict,
-        const formulation form = formulation::A
+        const formulation form
     );
 
 
@@ -284,7 +286,8 @@ public:
 
         //- Implicit coefficients K [kg/s] of many particles. y may be
         //  empty (monodisperse: y = 1). Returns how many gas fractions were
-        //  limited (below alphaMin or above 1).
+        //  below alphaMin (raised to it); those above 1 (an overshoot of
+        //  the interpolation) are capped at 1 without being counted.
         virtual label K
         (
             const scalar rho,
