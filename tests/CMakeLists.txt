@@ -47,3 +47,14 @@ foreach(dir ${tutorialDirs})
         set_tests_properties(tutorial.${name} PROPERTIES TIMEOUT 900)
     endif()
 endforeach()
+
+# Coupled verification cases (gas coupling), each run and checked
+file(GLOB coupledDirs LIST_DIRECTORIES true "${DPMFOAM_DIR}/tests/coupled/*")
+foreach(dir ${coupledDirs})
+    if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/check.py")
+        get_filename_component(name "${dir}" NAME)
+        add_test(NAME coupled.${name}
+            COMMAND "${DPMFOAM_DIR}/tests/coupled/runCase" "${name}")
+        set_tests_properties(coupled.${name} PROPERTIES TIMEOUT 900)
+    endif()
+endforeach()

@@ -19,6 +19,7 @@ Foam::dem::demCloud::demCloud
     walls_(),
     search_(0),
     dt_(0),
+    dtLimit_(0),
     givenDt_(readScalarInRangeOrDefault(dict, "timeStep", 0, 0, unbounded, true)),
     collisionTimeRatio_
     (
@@ -275,7 +276,7 @@ void Foam::dem::demCloud::step()
     for (cloudFunction& cf : functions_) cf.preStep(*this);
     if (!initialised_)
     {
-        setTimeStep();
+        if (dtLimit_ <= 0) setTimeStep();
         rebuildLists();
         computeForces();
         computeParticleForces();
@@ -307,6 +308,23 @@ Foam::label Foam::dem::demCloud::evolve(const scalar deltaT)
 {
     if (!initialised_) setTimeStep();
     const label nSteps = max(1, label(std::ceil(deltaT/dt_ - 1e-9)));
+    for (label s = 0; s < nSteps; ++s)
+    {
+        step();
+    }
+    return nSteps;
+}
+
+
+Foam::label Foam::dem::demCloud::subCycle(const scalar deltaT)
+{
+    if (dtLimit_ <= 0)
+    {
+        setTimeStep();
+        dtLimit_ = dt_;
+    }
+    const label nSteps = max(1, label(std::ceil(deltaT/dtLimit_*(1 - 1e-12))));
+    dt_ = deltaT/nSteps;
     for (label s = 0; s < nSteps; ++s)
     {
         step();

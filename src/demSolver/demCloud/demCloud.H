@@ -146,6 +146,8 @@ private:
     neighbourSearch search_;
 
     scalar dt_;
+    //- Largest allowed step (set with the first subCycle)
+    scalar dtLimit_;
     scalar givenDt_;
     scalar collisionTimeRatio_;
     bool skinGiven_;
@@ -312,6 +314,11 @@ public:
 
         //- Advance in whole steps until time >= tEnd - dt/2; returns steps
         label evolveTo(const scalar tEnd);
+
+        //- Advance exactly deltaT in N equal steps, N the fewest that keep
+        //- the step within its limit (timeStep, or the collision time over
+        //- collisionTimeRatio); the sub-cycling of a fluid step. Returns N
+        label subCycle(const scalar deltaT);
 
         //- Set the time (restart)
         void setTime(const scalar t, const label step) { time_ = t; step_ = step; }

@@ -174,7 +174,8 @@ Foam::label Foam::vansCoupling::evolve(const scalar tEnd)
     interpolateToParticles();
     gas_.storeUstar();
     cloud_.resetForceImpulse();
-    const label nSteps = cloud_.evolveTo(tEnd);
+    // The DEM covers the step to tEnd exactly (clocks kept in step)
+    const label nSteps = cloud_.subCycle(tEnd - cloud_.time());
     updateVoidFraction();
     if (twoWay_)
     {
