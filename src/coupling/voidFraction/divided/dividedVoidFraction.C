@@ -1,0 +1,132 @@
+#include "dividedVoidFraction.H"
+#include "addToRunTimeSelectionTable.H"
+
+namespace Foam
+{
+    defineTypeNameAndDebug(dividedVoidFraction, 0);
+    addToRunTimeSelectionTable(voidFractionModel, dividedVoidFraction, dictionary);
+}
+
+
+Foam::dividedVoidFraction::dividedVoidFraction
+(
+    const dictionary& dict,
+    const fvMesh& mesh,
+    const particleLocator& locator
+)
+:
+    voidFractionModel(mesh, locator),
+    satellites_(nPoints),
+    nPointsOutside_(0)
+{
+    for (const word& key : dict.toc())
+    {
+        if (key != "type")
+        {
+            FatalIOErrorInFunction(dict)
+                << "voidFraction divided takes no entry " << key
+                << exit(FatalIOError);
+        }
+    }
+
+    // 6 axis directions and 8 diagonals
+    List<vector> dirs(14);
+    label j = 0;
+    for (direction c = 0; c < 3; ++c)
+    {
+        for (const scalar s : {-1.0, 1.0})
+        {
+            dirs[j] = Zero;
+            dirs[j++][c] = s;
+        }
+    }
+    for (const scalar sx : {-1.0, 1.0})
+    {
+        for (const scalar sy : {-1.0, 1.0})
+        {
+            for (const scalar sz : {-1.0, 1.0})
+            {
+                dirs[j++] = vector(sx, sy, sz)/sqrt(3.0);
+            }
+        }
+    }
+
+    const scalar r1 = cbrt(8.0/29.0);
+    const scalar r2 = cbrt(22.0/29.0);
+    label k = 0;
+    satellites_[k++] = Zero;
+    for (const vector& e : dirs)
+    {
+        satellites_[k++] = r1*e;
+        satellites_[k++] = r2*e;
+    }
+}
+
+
+bool Foam::dividedVoidFraction::sphereInCell
+(
+    const point& x,
+    const scalar R,
+    const label celli
+) const
+{
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const labelList& own = mesh_.faceOwner();
+
+    for (const label facei : mesh_.cells()[celli])
+    {
+        // Outward signed distance of x from the face plane
+        scalar s = ((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
+        if (own[facei] != celli)
+        {
+            s = -s;
+        }
+        if (s > -R)
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+void Foam::dividedVoidFraction::addParticle
+(
+    const point& x,
+    const scalar d,
+    const label celli
+)
+{
+    const scalar R = 0.5*d;
+    if (sphereInCell(x, R, celli))
+    {
+        append(celli, 1);
+        return;
+    }
+
+    const label start = cells_.size();
+    append(celli, 1);       // the centre, and the shares of lost points
+    for (label k = 1; k < nPoints; ++k)
+    {
+        label c = locator_.findCell(x + R*satellites_[k], celli);
+        if (c < 0)
+        {
+            ++nPointsOutside_;
+            c = celli;
+        }
+        label e = start;
+        while (e < cells_.size() && cells_[e] != c)
+        {
+            ++e;
+        }
+        if (e < cells_.size())
+        {
+            weights_[e] += 1;
+        }
+        else
+        {
+            append(c, 1);
+        }
+    }
+}

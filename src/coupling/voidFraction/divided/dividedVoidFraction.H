@@ -1,0 +1,99 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::dividedVoidFraction
+
+Description
+    Satellite-point void fraction (CFDEM's dividedVoidFraction, Lethe's
+    satellite point method SPM): the sphere is represented by 29 points,
+    each standing for 1/29 of its volume, and each point's share goes to
+    the cell that contains it.
+
+    The point set, for a particle of radius R at x:
+      - the centre x (the inner sphere of radius R (1/29)^(1/3));
+      - two shells of 14 points each, x + r_s e_j, with the directions e_j
+        the 6 axis directions (+-1,0,0), (0,+-1,0), (0,0,+-1) and the 8
+        cube diagonals (+-1,+-1,+-1)/sqrt(3), at the radius that halves the
+        volume of the shell the 14 points represent:
+        r_1 = R (8/29)^(1/3) = 0.6510 R (shell between (1/29)^(1/3) R and
+        (15/29)^(1/3) R) and r_2 = R (22/29)^(1/3) = 0.9120 R (shell
+        between (15/29)^(1/3) R and R).
+    CFDEM's set has the same structure (1 + 2 x 14 points) with radii
+    0.6239 R and 0.9179 R and, instead of the cube diagonals, 8 directions
+    at polar angles pi/4 and 3pi/4, whose second moment is anisotropic;
+    with the cube diagonals every direction's second moment is 1/3, as
+    for the sphere's surface.
+    Volumes are conserved exactly; the split across a plane is resolved to
+    within the point resolution: the fraction beyond a plane at distance h
+    from the centre differs from the spherical-cap fraction
+    (1 - h/R)^2 (2 + h/R)/4 by at most 4.5/29 = 0.155 (half of the 9
+    points on the plane through the centre, h -> 0) and by 0.04 on average
+    over 0 < h < R (both tested).
+
+    Each satellite point is located by the particleLocator's walk from
+    the particle's cell. A point outside the mesh (beyond a wall, or on
+    another processor) gives its share back to the particle's own cell,
+    so the solid volume is conserved. When the sphere lies inside all face
+    planes of its cell by at least R, the 29 lookups are skipped (all
+    volume to the cell; exact for cells with planar faces).
+
+Usage
+    \verbatim
+    voidFraction
+    {
+        type    divided;    // no further entries
+    }
+    \endverbatim
+
+SourceFiles
+    dividedVoidFraction.C
+\*---------------------------------------------------------------------------*/
+#ifndef dividedVoidFraction_H
+#define dividedVoidFraction_H
+
+#include "voidFractionModel.H"
+
+namespace Foam
+{
+
+class dividedVoidFraction
+:
+    public voidFractionModel
+{
+    //- Offsets of the satellite points for a unit radius (the centre first)
+    List<vector> satellites_;
+
+    //- Satellite points that fell outside the mesh at the last weights()
+    label nPointsOutside_;
+
+    //- True if a sphere of radius R at x is inside every face plane of
+    //- celli by at least R
+    bool sphereInCell(const point& x, const scalar R, const label celli) const;
+
+    void beginWeights() override { nPointsOutside_ = 0; }
+    void addParticle(const point& x, const scalar d, const label celli) override;
+
+public:
+
+    TypeName("divided");
+
+    //- Number of satellite points (including the centre)
+    static const label nPoints = 29;
+
+    dividedVoidFraction
+    (
+        const dictionary& dict,
+        const fvMesh& mesh,
+        const particleLocator& locator
+    );
+
+    //- Satellite-point offsets for a unit radius
+    const List<vector>& satelliteOffsets() const { return satellites_; }
+
+    //- Satellite points outside the mesh at the last weights() (their
+    //- shares went to the particles' own cells)
+    label nPointsOutside() const { return nPointsOutside_; }
+};
+
+} // End namespace Foam
+
+#endif

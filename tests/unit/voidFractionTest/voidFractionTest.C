@@ -1,0 +1,620 @@
+// Tests of the particle <-> mesh operations: the void-fraction models
+// (centre, divided, kernel) conserve the solid volume and any spread
+// quantity to round-off on meshes with cells smaller and larger than the
+// particles; divided splits a particle across a face like the spherical
+// cap; the kernel is symmetric and normalised; particles outside are
+// counted; cell and cellPoint interpolation; bad input.
+#include "voidFractionModel.H"
+#include "centreVoidFraction.H"
+#include "dividedVoidFraction.H"
+#include "kernelVoidFraction.H"
+#include "particleInterpolation.H"
+#include "particleLocator.H"
+#include "particleStore.H"
+#include "Time.H"
+#include "fvMesh.H"
+#include "volFields.H"
+#include "IStringStream.H"
+#include "OSspecific.H"
+#include <gtest/gtest.h>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <string>
+
+using namespace Foam;
+
+namespace
+{
+
+//- A case in a fresh temp dir with a blockMesh box [0 1]x[0 .5]x[0 .25]
+//  of nx x ny x nz cells, as an fvMesh
+class testCase
+{
+public:
+
+    fileName dir;
+    std::unique_ptr<Time> runTime;
+    std::unique_ptr<fvMesh> mesh;
+
+    testCase(const label nx, const label ny, const label nz)
+    {
+        char tmpl[] = "/tmp/voidFractionTestXXXXXX";
+        dir = mkdtemp(tmpl);
+        mkDir(dir/"system");
+        const std::string header
+        (
+            "FoamFile { version 2.0; format ascii; class dictionary;"
+        );
+        std::ofstream(dir/"system/controlDict")
+            << header << " object controlDict; }\n"
+               "application none; startFrom startTime; startTime 0;"
+               " stopAt endTime; endTime 1; deltaT 0.05;"
+               " writeControl timeStep; writeInterval 1;"
+               " writeFormat ascii; writePrecision 17;"
+               " writeCompression off;"
+               " timeFormat general; timePrecision 6;\n";
+        std::ofstream(dir/"system/fvSchemes")
+            << header << " object fvSchemes; }\n"
+               "ddtSchemes { default Euler; }\n"
+               "gradSchemes { default Gauss linear; }\n"
+               "divSchemes { default none; }\n"
+               "laplacianSchemes { default Gauss linear corrected; }\n"
+               "interpolationSchemes { default linear; }\n"
+               "snGradSchemes { default corrected; }\n";
+        std::ofstream(dir/"system/fvSolution")
+            << header << " object fvSolution; }\n"
+               "solvers {}\n";
+        std::ofstream(dir/"system/blockMeshDict")
+            << header << " object blockMeshDict; }\n"
+               "convertToMeters 1;\n"
+               "vertices ((0 0 0) (1 0 0) (1 0.5 0) (0 0.5 0)"
+               " (0 0 0.25) (1 0 0.25) (1 0.5 0.25) (0 0.5 0.25));\n"
+               "blocks (hex (0 1 2 3 4 5 6 7) (" << nx << ' ' << ny << ' '
+            << nz << ") simpleGrading (1 1 1));\n"
+               "edges ();\n"
+               "boundary ( walls { type wall; faces ((0 4 7 3) (1 2 6 5)"
+               " (0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); } );\n";
+        const std::string cmd
+        (
+            "cd " + dir + " && blockMesh > log.blockMesh 2>&1"
+        );
+        if (std::system(cmd.c_str()) != 0)
+        {
+            throw std::runtime_error("blockMesh failed in " + dir);
+        }
+        runTime.reset
+        (
+            new Time
+            (
+                Time::controlDictName,
+                fileName(dir.path()),
+                fileName(dir.name())
+            )
+        );
+        mesh.reset
+        (
+            new fvMesh
+            (
+                IOobject
+                (
+                    polyMesh::defaultRegion,
+                    runTime->timeName(),
+                    *runTime,
+                    IOobject::MUST_READ
+                )
+            )
+        );
+    }
+
+    ~testCase()
+    {
+        mesh.reset();
+        runTime.reset();
+        rmDir(dir);
+    }
+};
+
+
+dictionary dictFrom(const std::string& s)
+{
+    IStringStream is(s);
+    return dictionary(is);
+}
+
+
+volScalarField makeScalar(const fvMesh& mesh, const word& name)
+{
+    return volScalarField
+    (
+        IOobject(name, mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    );
+}
+
+
+volVectorField makeVector(const fvMesh& mesh, const word& name)
+{
+    return volVectorField
+    (
+        IOobject(name, mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedVector(dimless, Zero)
+    );
+}
+
+
+//- n random particles with diameters in [dMin, dMax] in a box 10% larger
+//  than the mesh (some outside)
+void fill
+(
+    dem::particleStore& p,
+    const label n,
+    const scalar dMin,
+    const scalar dMax,
+    const unsigned seed = 1
+)
+{
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (label i = 0; i < n; ++i)
+    {
+        const vector x(1.2*u(gen) - 0.1, 0.6*u(gen) - 0.05, 0.3*u(gen) - 0.025);
+        p.add(x, Zero, Zero, dMin + (dMax - dMin)*u(gen), 0, 2500);
+    }
+}
+
+
+//- Solid volume, a spread force and a spread scalar are conserved;
+//  the outside particles are counted
+void checkConservation
+(
+    const word& type,
+    const label nx, const label ny, const label nz,
+    const scalar dMin, const scalar dMax,
+    const label n
+)
+{
+    SCOPED_TRACE(type + " on " + std::to_string(nx) + " cells in x");
+    testCase c(nx, ny, nz);
+    const fvMesh& mesh = *c.mesh;
+    dem::particleStore p;
+    fill(p, n, dMin, dMax);
+
+    particleLocator locator(mesh);
+    const label nOutLocated = locator.locate(p);
+    autoPtr<voidFractionModel> vf = voidFractionModel::New
+    (
+        dictFrom("type " + type + ";"), mesh, locator
+    );
+    const label nOut = vf->weights(p);
+    EXPECT_EQ(nOut, nOutLocated);
+    EXPECT_EQ(vf->nOutside(), nOut);
+    ASSERT_EQ(vf->size(), n);
+
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    List<vector> F(n);
+    scalarList q(n);
+    scalar Vp = 0;
+    vector Fsum(Zero);
+    scalar Fmag = 0, qSum = 0, qMag = 0;
+    label nOutExpected = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        F[i] = vector(u(gen), u(gen), u(gen));
+        q[i] = u(gen);
+        const bool in = (mesh.findCell(p.x()[i]) >= 0);
+        nOutExpected += !in;
+        if (in)
+        {
+            Vp += constant::mathematical::pi/6*pow3(p.d()[i]);
+            Fsum += F[i];
+            Fmag += mag(F[i]);
+            qSum += q[i];
+            qMag += mag(q[i]);
+        }
+
+        // Weights of a particle: non-negative, summing to 1
+        const SubList<scalar> w = vf->particleWeights(i);
+        if (in)
+        {
+            scalar sum = 0;
+            for (const scalar wk : w)
+            {
+                EXPECT_GE(wk, 0);
+                sum += wk;
+            }
+            EXPECT_NEAR(sum, 1, 1e-14) << i;
+        }
+        else
+        {
+            EXPECT_EQ(w.size(), 0) << i;
+        }
+    }
+    EXPECT_EQ(nOut, nOutExpected);
+    EXPECT_GT(nOut, 0);
+    EXPECT_LT(nOut, n/2);
+
+    volScalarField alphaP(makeScalar(mesh, "alphaP"));
+    vf->alphaP(alphaP);
+    const scalar solid = gSum(alphaP.primitiveField()*mesh.V().field());
+    EXPECT_NEAR(solid/Vp, 1, 1e-12);
+    EXPECT_GE(gMin(alphaP.primitiveField()), 0);
+
+    volVectorField f(makeVector(mesh, "f"));
+    vf->spread(F.cdata(), f);
+    const vector fSum = gSum(f.primitiveField()*mesh.V().field());
+    EXPECT_LT(mag(fSum - Fsum), 1e-12*Fmag);
+
+    volScalarField s(makeScalar(mesh, "s"));
+    vf->spread(q.cdata(), s);
+    EXPECT_NEAR(gSum(s.primitiveField()*mesh.V().field()), qSum, 1e-12*qMag);
+
+    // Weights are recomputed, not accumulated
+    vf->weights(p);
+    vf->alphaP(alphaP);
+    EXPECT_NEAR(gSum(alphaP.primitiveField()*mesh.V().field())/Vp, 1, 1e-12);
+}
+
+
+//- Analytic fraction of a sphere beyond a plane at distance h (in radii)
+scalar capFraction(const scalar h)
+{
+    const scalar a = 1 - h;
+    return a*a*(3 - a)/4;
+}
+
+} // End anonymous namespace
+
+
+// Cells (0.025 m) smaller than the particles (0.04-0.06 m)
+TEST(voidFraction, conservedCellsSmaller)
+{
+    for (const word type : {"centre", "divided", "kernel"})
+    {
+        checkConservation(type, 40, 20, 10, 0.04, 0.06, 300);
+    }
+}
+
+
+// Cells (0.125 m) larger than the particles (0.01-0.02 m)
+TEST(voidFraction, conservedCellsLarger)
+{
+    for (const word type : {"centre", "divided", "kernel"})
+    {
+        checkConservation(type, 8, 4, 2, 0.01, 0.02, 2000);
+    }
+}
+
+
+// centre warns (counts) when particles are larger than their cells
+TEST(voidFraction, centreCountsLargeParticles)
+{
+    testCase c(8, 4, 2);
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    centreVoidFraction vf(dictFrom("type centre;"), mesh, locator);
+    const scalar Vc = mesh.V()[0];
+    dem::particleStore p;
+    p.add(vector(0.3, 0.2, 0.1), Zero, Zero, 0.9*cbrt(Vc), 0, 2500);
+    p.add(vector(0.6, 0.2, 0.1), Zero, Zero, 1.1*cbrt(Vc), 0, 2500);
+    p.add(vector(0.7, 0.3, 0.1), Zero, Zero, 1.2*cbrt(Vc), 0, 2500);
+    locator.locate(p);
+    vf.weights(p);
+    EXPECT_EQ(vf.nLarge(), 2);
+    for (label i = 0; i < 3; ++i)
+    {
+        ASSERT_EQ(vf.particleCells(i).size(), 1);
+        EXPECT_EQ(vf.particleCells(i)[0], mesh.findCell(p.x()[i]));
+        EXPECT_EQ(vf.particleWeights(i)[0], 1);
+    }
+}
+
+
+// A particle straddling the face x = 0.5 of 0.25 m cubes: the fraction
+// beyond it against the spherical cap, over a sweep of the distance h of
+// the centre from the face. Tolerances (the satellite-point resolution,
+// see dividedVoidFraction.H): at most 4.5/29 at any h, 0.05 on average.
+TEST(voidFraction, dividedStraddlingFaceLikeSphericalCap)
+{
+    testCase c(4, 2, 1);
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    dividedVoidFraction vf(dictFrom("type divided;"), mesh, locator);
+    const scalar R = 0.1;
+
+    dem::particleStore p;
+    const label nh = 49;
+    for (label k = 0; k < nh; ++k)
+    {
+        const scalar h = (k + 1.0)/(nh + 1) + 0.003;
+        p.add(vector(0.5 - h*R, 0.125, 0.125), Zero, Zero, 2*R, 0, 2500);
+    }
+    locator.locate(p);
+    EXPECT_EQ(vf.weights(p), 0);
+    EXPECT_EQ(vf.nPointsOutside(), 0);
+
+    scalar maxErr = 0, sumErr = 0;
+    for (label k = 0; k < nh; ++k)
+    {
+        const scalar h = (0.5 - p.x()[k].x())/R;
+        scalar beyond = 0;
+        const SubList<label> cells = vf.particleCells(k);
+        const SubList<scalar> w = vf.particleWeights(k);
+        for (label e = 0; e < cells.size(); ++e)
+        {
+            if (mesh.C()[cells[e]].x() > 0.5) beyond += w[e];
+        }
+        const scalar err = mag(beyond - capFraction(h));
+        maxErr = max(maxErr, err);
+        sumErr += err;
+        EXPECT_EQ(cells.size(), beyond > 0 ? 2 : 1) << h;
+    }
+    EXPECT_LE(maxErr, 4.5/29);
+    EXPECT_LE(sumErr/nh, 0.05);
+    EXPECT_GT(maxErr, 0.05) << "the point resolution is visible";
+
+    // Half a sphere beyond a wall: its points' shares stay in its cell
+    dem::particleStore q;
+    q.add(vector(0.02, 0.125, 0.125), Zero, Zero, 2*R, 0, 2500);
+    locator.locate(q);
+    vf.weights(q);
+    label nBeyondWall = 0;
+    for (const vector& o : vf.satelliteOffsets())
+    {
+        nBeyondWall += (0.02 + R*o.x() < 0);
+    }
+    EXPECT_EQ(vf.nPointsOutside(), nBeyondWall);
+    EXPECT_GT(nBeyondWall, 5);
+    ASSERT_EQ(vf.particleCells(0).size(), 1);
+    EXPECT_DOUBLE_EQ(vf.particleWeights(0)[0], 1);
+}
+
+
+// Satellite offsets: 29 points, centroid at the centre, isotropic second
+// moment, mean square radius within 1% of the sphere's 3/5 R^2
+TEST(voidFraction, dividedPointSet)
+{
+    testCase c(4, 2, 1);
+    particleLocator locator(*c.mesh);
+    dividedVoidFraction vf(dictFrom("type divided;"), *c.mesh, locator);
+    const List<vector>& o = vf.satelliteOffsets();
+    ASSERT_EQ(o.size(), 29);
+    vector sum(Zero);
+    symmTensor M(Zero);
+    for (const vector& v : o)
+    {
+        sum += v;
+        M += sqr(v);
+        EXPECT_LT(mag(v), 1);
+    }
+    EXPECT_LT(mag(sum), 1e-14);
+    EXPECT_NEAR(M.xx(), M.yy(), 1e-14);
+    EXPECT_NEAR(M.xx(), M.zz(), 1e-14);
+    EXPECT_NEAR(M.xy(), 0, 1e-14);
+    EXPECT_NEAR(M.xz(), 0, 1e-14);
+    EXPECT_NEAR(M.yz(), 0, 1e-14);
+    EXPECT_NEAR(tr(M)/29/0.6, 1, 0.01);
+}
+
+
+// Kernel weights at a cell centre: the Gaussian of the cell-centre
+// distance, mirror-symmetric in each direction, summing to 1, zero beyond
+// the cut-off; near a wall still summing to 1
+TEST(voidFraction, kernelSymmetricAndNormalised)
+{
+    testCase c(20, 10, 5);
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    kernelVoidFraction vf
+    (
+        dictFrom("type kernel; bandwidth 1; cutoff 3;"), mesh, locator
+    );
+    const scalar d = 0.03;
+    const scalar sigma = vf.sigma(d);
+    EXPECT_DOUBLE_EQ(sigma, d);
+
+    dem::particleStore p;
+    const point x0(0.525, 0.225, 0.125);
+    p.add(x0, Zero, Zero, d, 0, 2500);
+    p.add(vector(0.01, 0.01, 0.01), Zero, Zero, d, 0, 2500);
+    locator.locate(p);
+    vf.weights(p);
+
+    const SubList<label> cells = vf.particleCells(0);
+    const SubList<scalar> w = vf.particleWeights(0);
+    ASSERT_GT(cells.size(), 50);
+    scalar sum = 0, wOwn = 0;
+    for (label e = 0; e < cells.size(); ++e)
+    {
+        sum += w[e];
+        if (cells[e] == mesh.findCell(x0)) wOwn = w[e];
+    }
+    EXPECT_NEAR(sum, 1, 1e-14);
+    ASSERT_GT(wOwn, 0);
+
+    label nInRange = 0;
+    forAll(mesh.C(), k)
+    {
+        nInRange += (mag(mesh.C()[k] - x0) <= 3*sigma);
+    }
+    EXPECT_EQ(cells.size(), nInRange);
+
+    for (label e = 0; e < cells.size(); ++e)
+    {
+        const vector r = mesh.C()[cells[e]] - x0;
+        EXPECT_NEAR(w[e]/wOwn, exp(-magSqr(r)/(2*sqr(sigma))), 1e-12);
+        for (direction dir = 0; dir < 3; ++dir)
+        {
+            vector rm = r;
+            rm[dir] = -rm[dir];
+            const label m = mesh.findCell(x0 + rm);
+            label em = -1;
+            forAll(cells, e2) { if (cells[e2] == m) em = e2; }
+            ASSERT_GE(em, 0) << r;
+            EXPECT_NEAR(w[em], w[e], 1e-12*w[e]);
+        }
+    }
+
+    scalar sumWall = 0;
+    for (const scalar wk : vf.particleWeights(1)) sumWall += wk;
+    EXPECT_NEAR(sumWall, 1, 1e-14);
+
+    // A kernel much narrower than the cells: everything in the own cell
+    kernelVoidFraction narrow
+    (
+        dictFrom("type kernel; bandwidthLength 1e-5;"), mesh, locator
+    );
+    narrow.weights(p);
+    ASSERT_EQ(narrow.particleCells(0).size(), 1);
+    EXPECT_EQ(narrow.particleWeights(0)[0], 1);
+}
+
+
+// Particles outside the mesh contribute nothing and are counted
+TEST(voidFraction, outsideParticlesCounted)
+{
+    testCase c(8, 4, 2);
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    dem::particleStore p;
+    p.add(vector(-0.2, 0.2, 0.1), Zero, Zero, 0.02, 0, 2500);
+    p.add(vector(0.5, 0.2, 0.1), Zero, Zero, 0.02, 0, 2500);
+    p.add(vector(0.5, 0.7, 0.1), Zero, Zero, 0.02, 0, 2500);
+    p.add(vector(0.5, 0.2, 0.3), Zero, Zero, 0.02, 0, 2500);
+    locator.locate(p);
+    for (const word type : {"centre", "divided", "kernel"})
+    {
+        autoPtr<voidFractionModel> vf = voidFractionModel::New
+        (
+            dictFrom("type " + type + ";"), mesh, locator
+        );
+        EXPECT_EQ(vf->weights(p), 3) << type;
+        volScalarField alphaP(makeScalar(mesh, "alphaP"));
+        vf->alphaP(alphaP);
+        EXPECT_NEAR
+        (
+            gSum(alphaP.primitiveField()*mesh.V().field()),
+            constant::mathematical::pi/6*pow3(0.02),
+            1e-12*pow3(0.02)
+        ) << type;
+    }
+}
+
+
+TEST(voidFraction, badInput)
+{
+    testCase c(4, 2, 1);
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    const auto make = [&](const std::string& s)
+    {
+        return voidFractionModel::New(dictFrom(s), mesh, locator);
+    };
+    EXPECT_THROW(make("type fancy;"), Foam::error);
+    EXPECT_THROW(make("bandwidth 1;"), Foam::error);
+    EXPECT_THROW(make("type centre; bandwidth 1;"), Foam::error);
+    EXPECT_THROW(make("type divided; nPoints 13;"), Foam::error);
+    EXPECT_THROW(make("type kernel; bandwidth 0;"), Foam::error);
+    EXPECT_THROW(make("type kernel; bandwidth -1;"), Foam::error);
+    EXPECT_THROW(make("type kernel; bandwidth 11;"), Foam::error);
+    EXPECT_THROW(make("type kernel; bandwidthLength 0;"), Foam::error);
+    EXPECT_THROW(make("type kernel; bandwidthLength 2;"), Foam::error);
+    EXPECT_THROW(make("type kernel; bandwidth 1; bandwidthLength 0.1;"), Foam::error);
+    EXPECT_THROW(make("type kernel; cutoff 0.5;"), Foam::error);
+    EXPECT_THROW(make("type kernel; cutoff 6;"), Foam::error);
+    EXPECT_THROW(make("type kernel; bandwith 1;"), Foam::error);
+    EXPECT_NO_THROW(make("type kernel; bandwidth 10; cutoff 5;"));
+    EXPECT_NO_THROW(make("type kernel; bandwidthLength 0.1; cutoff 1;"));
+
+    // weights before locating: no "cell" field
+    dem::particleStore p;
+    p.add(vector(0.5, 0.2, 0.1), Zero, Zero, 0.02, 0, 2500);
+    EXPECT_THROW(make("type centre;")->weights(p), Foam::error);
+
+    EXPECT_THROW(particleInterpolation(dictFrom("interpolation cellPatch;"), mesh), Foam::error);
+    EXPECT_EQ(particleInterpolation(dictFrom(""), mesh).scheme(), "cell");
+}
+
+
+// Linear fields: cellPoint is exact at interior points (cells not
+// touching the boundary), cell gives the cell value; the pressure
+// gradient of a linear p is its slope
+TEST(particleInterpolation, linearFieldsCellAndCellPoint)
+{
+    testCase c(10, 5, 5);
+    const fvMesh& mesh = *c.mesh;
+    const vector b(2, -3, 0.5);
+    const tensor A(1, 2, 3, -1, 0.5, 4, 0, -2, 1);
+    const auto fs = [&](const point& x) { return 1.5 + (b & x); };
+    const auto fv = [&](const point& x) { return vector(1, 2, 3) + (A & x); };
+
+    volScalarField s(makeScalar(mesh, "s"));
+    volVectorField U(makeVector(mesh, "U"));
+    forAll(mesh.C(), k)
+    {
+        s[k] = fs(mesh.C()[k]);
+        U[k] = fv(mesh.C()[k]);
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const vectorField& Cf = mesh.boundary()[patchi].Cf();
+        forAll(Cf, facei)
+        {
+            s.boundaryFieldRef()[patchi][facei] = fs(Cf[facei]);
+            U.boundaryFieldRef()[patchi][facei] = fv(Cf[facei]);
+        }
+    }
+
+    dem::particleStore p;
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> u(0, 1);
+    const label n = 500;
+    for (label i = 0; i < n; ++i)
+    {
+        p.add
+        (
+            vector(0.12 + 0.76*u(gen), 0.12 + 0.26*u(gen), 0.06 + 0.13*u(gen)),
+            Zero, Zero, 0.01, 0, 2500
+        );
+    }
+    p.add(vector(2, 0, 0), Zero, Zero, 0.01, 0, 2500);
+    particleLocator locator(mesh);
+    locator.locate(p);
+    const label* cell = particleLocator::cellField(p).data();
+
+    particleInterpolation cellPoint(dictFrom("interpolation cellPoint;"), mesh);
+    particleInterpolation cellI(dictFrom("interpolation cell;"), mesh);
+    scalarList sp;
+    List<vector> Up, gp;
+    EXPECT_EQ(cellPoint.interpolate(s, p, sp), 1);
+    EXPECT_EQ(cellPoint.interpolate(U, p, Up), 1);
+    ASSERT_EQ(sp.size(), n + 1);
+    for (label i = 0; i < n; ++i)
+    {
+        EXPECT_NEAR(sp[i], fs(p.x()[i]), 1e-10) << p.x()[i];
+        EXPECT_LT(mag(Up[i] - fv(p.x()[i])), 1e-10) << p.x()[i];
+    }
+    EXPECT_EQ(sp[n], 0);
+    EXPECT_EQ(Up[n], vector::zero);
+
+    EXPECT_EQ(cellI.interpolate(s, p, sp), 1);
+    EXPECT_EQ(cellI.interpolate(U, p, Up), 1);
+    for (label i = 0; i < n; ++i)
+    {
+        EXPECT_EQ(sp[i], s[cell[i]]);
+        EXPECT_EQ(Up[i], U[cell[i]]);
+    }
+
+    for (const particleInterpolation* interp : {&cellPoint, &cellI})
+    {
+        EXPECT_EQ(interp->interpolateGradient(s, p, gp), 1);
+        for (label i = 0; i < n; ++i)
+        {
+            EXPECT_LT(mag(gp[i] - b), 1e-10) << interp->scheme();
+        }
+    }
+}
