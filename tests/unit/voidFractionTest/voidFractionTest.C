@@ -17,7 +17,9 @@
 #include "IStringStream.H"
 #include "OSspecific.H"
 #include <gtest/gtest.h>
+#include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -623,5 +625,98 @@ TEST(particleInterpolation, linearFieldsCellAndCellPoint)
         {
             EXPECT_LT(mag(gp[i] - b), 1e-10) << interp->scheme();
         }
+    }
+}
+
+
+// Cost for 1e5 particles (printed, not tested): CPU time (std::clock, the
+// machine is shared) of the seeded locate, each model's weights, alphaP
+// and a vector spread, and the interpolations, on 8000 cells about 4.5
+// particle diameters wide, the particles moved by up to 0.5 mm since the
+// last locate
+TEST(voidFraction, cost1e5)
+{
+    testCase c(40, 20, 10);
+    const fvMesh& mesh = *c.mesh;
+    dem::particleStore p;
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(0.01, 0.99);
+    const label n = 100000;
+    for (label i = 0; i < n; ++i)
+    {
+        const vector x(u(gen), 0.5*u(gen), 0.25*u(gen));
+        p.add(x, Zero, Zero, 5e-3 + 1e-3*u(gen), 0, 2500);
+    }
+    particleLocator locator(mesh);
+    locator.locate(p);
+    for (label i = 0; i < n; ++i)
+    {
+        p.x()[i] += 1e-3*vector(u(gen) - 0.5, u(gen) - 0.5, u(gen) - 0.5);
+    }
+    const auto cpuMs = [](const std::clock_t t0)
+    {
+        return 1e3*double(std::clock() - t0)/CLOCKS_PER_SEC;
+    };
+    std::clock_t t0 = std::clock();
+    const label nOut = locator.locate(p);
+    const double tLocate = cpuMs(t0);
+    std::printf
+    (
+        "[ cost     ] %ld particles (%ld outside), %ld cells:"
+        " locate seeded %.1f ms\n",
+        long(n), long(nOut), long(mesh.nCells()), tLocate
+    );
+
+    List<vector> F(n, vector(1, 2, 3));
+    volScalarField alphaP(makeScalar(mesh, "alphaP"));
+    volVectorField f(makeVector(mesh, "f"));
+    for (const word type : {"centre", "divided", "kernel"})
+    {
+        autoPtr<voidFractionModel> vf = voidFractionModel::New
+        (
+            dictFrom("type " + type + ";"), mesh, locator
+        );
+        t0 = std::clock();
+        EXPECT_EQ(vf->weights(p), nOut);
+        const double tWeights = cpuMs(t0);
+        t0 = std::clock();
+        vf->alphaP(alphaP);
+        vf->spread(F.cdata(), f);
+        const double tSpread = cpuMs(t0);
+        std::printf
+        (
+            "[ cost     ] %s: weights %.1f ms (%ld entries),"
+            " alphaP + vector spread %.1f ms\n",
+            type.c_str(), tWeights,
+            long(vf->nEntries()),
+            tSpread
+        );
+    }
+
+    volVectorField U(makeVector(mesh, "U"));
+    volScalarField pf(makeScalar(mesh, "p"));
+    forAll(mesh.C(), k)
+    {
+        U[k] = mesh.C()[k];
+        pf[k] = mesh.C()[k].x();
+    }
+    List<vector> Up;
+    for (const word scheme : {"cell", "cellPoint"})
+    {
+        particleInterpolation interp
+        (
+            dictFrom("interpolation " + scheme + ";"), mesh
+        );
+        t0 = std::clock();
+        EXPECT_EQ(interp.interpolate(U, p, Up), nOut);
+        const double tU = cpuMs(t0);
+        t0 = std::clock();
+        EXPECT_EQ(interp.interpolateGradient(pf, p, Up), nOut);
+        const double tGrad = cpuMs(t0);
+        std::printf
+        (
+            "[ cost     ] interpolation %s: U %.1f ms, grad p %.1f ms\n",
+            scheme.c_str(), tU, tGrad
+        );
     }
 }

@@ -17,6 +17,7 @@ Foam::dividedVoidFraction::dividedVoidFraction
 :
     voidFractionModel(mesh, locator),
     satellites_(nPoints),
+    maxWalk_(8),
     nPointsOutside_(0)
 {
     for (const word& key : dict.toc())
@@ -63,31 +64,68 @@ Foam::dividedVoidFraction::dividedVoidFraction
 }
 
 
-bool Foam::dividedVoidFraction::sphereInCell
+void Foam::dividedVoidFraction::beginWeights()
+{
+    nPointsOutside_ = 0;
+    const vectorField& Sf = mesh_.faceAreas();
+    nf_ = Sf/mag(Sf);
+}
+
+
+Foam::scalar Foam::dividedVoidFraction::farthestFace
 (
     const point& x,
-    const scalar R,
-    const label celli
+    const label celli,
+    label& facei
 ) const
 {
     const vectorField& Cf = mesh_.faceCentres();
-    const vectorField& Sf = mesh_.faceAreas();
     const labelList& own = mesh_.faceOwner();
 
-    for (const label facei : mesh_.cells()[celli])
+    scalar worst = -GREAT;
+    for (const label f : mesh_.cells()[celli])
     {
         // Outward signed distance of x from the face plane
-        scalar s = ((x - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
-        if (own[facei] != celli)
+        scalar s = (x - Cf[f]) & nf_[f];
+        if (own[f] != celli)
         {
             s = -s;
         }
-        if (s > -R)
+        if (s > worst)
         {
-            return false;
+            worst = s;
+            facei = f;
         }
     }
-    return true;
+    return worst;
+}
+
+
+Foam::label Foam::dividedVoidFraction::findCell
+(
+    const point& x,
+    label celli
+) const
+{
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nbr = mesh_.faceNeighbour();
+
+    for (label step = 0; step < maxWalk_; ++step)
+    {
+        label facei = -1;
+        if (farthestFace(x, celli, facei) <= 0)
+        {
+            return celli;
+        }
+        if (!mesh_.isInternalFace(facei))
+        {
+            // Beyond a boundary face: outside, or (non-convex domain)
+            // in another part of the mesh: the locator's search decides
+            return locator_.findCell(x);
+        }
+        celli = (own[facei] == celli ? nbr[facei] : own[facei]);
+    }
+    return locator_.findCell(x, celli);
 }
 
 
@@ -99,7 +137,8 @@ void Foam::dividedVoidFraction::addParticle
 )
 {
     const scalar R = 0.5*d;
-    if (sphereInCell(x, R, celli))
+    label facei = -1;
+    if (farthestFace(x, celli, facei) <= -R)
     {
         append(celli, 1);
         return;
@@ -109,7 +148,7 @@ void Foam::dividedVoidFraction::addParticle
     append(celli, 1);       // the centre, and the shares of lost points
     for (label k = 1; k < nPoints; ++k)
     {
-        label c = locator_.findCell(x + R*satellites_[k], celli);
+        label c = findCell(x + R*satellites_[k], celli);
         if (c < 0)
         {
             ++nPointsOutside_;

@@ -29,12 +29,17 @@ Description
     points on the plane through the centre, h -> 0) and by 0.04 on average
     over 0 < h < R (both tested).
 
-    Each satellite point is located by the particleLocator's walk from
-    the particle's cell. A point outside the mesh (beyond a wall, or on
-    another processor) gives its share back to the particle's own cell,
-    so the solid volume is conserved. When the sphere lies inside all face
-    planes of its cell by at least R, the 29 lookups are skipped (all
-    volume to the cell; exact for cells with planar faces).
+    Each satellite point is located by a walk from the particle's cell
+    across the face whose plane it is farthest outside of (the walk of
+    particleLocator) until it is inside all face planes of a cell: exact
+    for cells with planar faces, as blockMesh's; for warped faces the
+    planes of the face centres and area vectors decide. A point beyond a
+    boundary face, or a walk longer than 8 steps, is left to the
+    particleLocator's search (exact; needed only where the domain is not
+    convex). A point outside the mesh (beyond a wall, or on another
+    processor) gives its share back to the particle's own cell, so the
+    solid volume is conserved. A sphere inside all face planes of its cell
+    by at least R skips the 28 look-ups.
 
 Usage
     \verbatim
@@ -65,11 +70,20 @@ class dividedVoidFraction
     //- Satellite points that fell outside the mesh at the last weights()
     label nPointsOutside_;
 
-    //- True if a sphere of radius R at x is inside every face plane of
-    //- celli by at least R
-    bool sphereInCell(const point& x, const scalar R, const label celli) const;
+    //- Walk steps before the locator's search
+    label maxWalk_;
 
-    void beginWeights() override { nPointsOutside_ = 0; }
+    //- Largest outward distance of x from the face planes of celli, and
+    //- that face
+    scalar farthestFace(const point& x, const label celli, label& facei) const;
+
+    //- Cell of a satellite point (-1 outside), walking from celli
+    label findCell(const point& x, label celli) const;
+
+    //- Unit face normals (from the face areas at each weights())
+    vectorField nf_;
+
+    void beginWeights() override;
     void addParticle(const point& x, const scalar d, const label celli) override;
 
 public:

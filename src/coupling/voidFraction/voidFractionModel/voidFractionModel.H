@@ -188,6 +188,9 @@ public:
         //- Number of particles of the last weights()
         label size() const { return offsets_.size() - 1; }
 
+        //- Number of (cell, weight) entries of all particles
+        label nEntries() const { return cells_.size(); }
+
         //- Cells and normalised weights of particle i (last weights())
         SubList<label> particleCells(const label i) const
         {
