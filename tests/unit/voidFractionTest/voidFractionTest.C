@@ -483,6 +483,45 @@ TEST(voidFraction, kernelSymmetricAndNormalised)
 }
 
 
+// A particle of 4 cells' diameter: centre puts a solid fraction far above
+// 1 into its cell; the kernel gives the Gaussian's peak
+// V_p/((2 pi)^(3/2) sigma^3 P3), P3 = P(|r| <= 3 sigma) = 0.970709 for
+// the truncated 3D Gaussian (the cell sum differs from the integral by
+// 0.2% on these cells of 0.71 sigma: tolerance 1%)
+TEST(voidFraction, kernelSmoothsLargeParticle)
+{
+    testCase c(40, 20, 10);
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    const scalar d = 0.1;
+    const scalar Vp = constant::mathematical::pi/6*pow3(d);
+    dem::particleStore p;
+    p.add(vector(0.5125, 0.2625, 0.1125), Zero, Zero, d, 0, 2500);
+    locator.locate(p);
+    const label celli = particleLocator::cellField(p).data()[0];
+    volScalarField alphaP(makeScalar(mesh, "alphaP"));
+
+    centreVoidFraction centre(dictFrom("type centre;"), mesh, locator);
+    centre.weights(p);
+    centre.alphaP(alphaP);
+    EXPECT_NEAR(alphaP[celli], Vp/mesh.V()[celli], 1e-12);
+    EXPECT_GT(alphaP[celli], 30);
+
+    kernelVoidFraction kernel
+    (
+        dictFrom("type kernel; bandwidth 0.35;"), mesh, locator
+    );
+    kernel.weights(p);
+    kernel.alphaP(alphaP);
+    const scalar sigma = 0.35*d;
+    const scalar peak =
+        Vp/(Foam::pow(constant::mathematical::twoPi, 1.5)*pow3(sigma)*0.970709);
+    EXPECT_NEAR(alphaP[celli]/peak, 1, 0.01);
+    EXPECT_LT(peak, 0.85);
+    EXPECT_DOUBLE_EQ(gMax(alphaP.primitiveField()), alphaP[celli]);
+}
+
+
 // Particles outside the mesh contribute nothing and are counted
 TEST(voidFraction, outsideParticlesCounted)
 {

@@ -43,7 +43,8 @@ Usage
         Property | Description                          | Required | Default
         type     | centre, divided or kernel            | yes      |
     \endtable
-    plus the model's entries (kernel: bandwidth, cutoff).
+    plus the model's entries (kernel: bandwidth or bandwidthLength,
+    cutoff; centre and divided have none).
 
     \verbatim
     voidFraction
