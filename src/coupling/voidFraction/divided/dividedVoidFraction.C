@@ -137,8 +137,22 @@ void Foam::dividedVoidFraction::addParticle
 )
 {
     const scalar R = 0.5*d;
-    label facei = -1;
-    if (farthestFace(x, celli, facei) <= -R)
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nbr = mesh_.faceNeighbour();
+
+    // The faces whose planes the sphere crosses: only they can separate a
+    // satellite point from the cell (the others are at least R away)
+    crossing_.clear();
+    for (const label f : mesh_.cells()[celli])
+    {
+        const scalar s = (x - Cf[f]) & nf_[f];
+        if ((own[f] == celli ? s : -s) > -R)
+        {
+            crossing_.append(f);
+        }
+    }
+    if (crossing_.empty())
     {
         append(celli, 1);
         return;
@@ -148,7 +162,35 @@ void Foam::dividedVoidFraction::addParticle
     append(celli, 1);       // the centre, and the shares of lost points
     for (label k = 1; k < nPoints; ++k)
     {
-        label c = findCell(x + R*satellites_[k], celli);
+        const point xk(x + R*satellites_[k]);
+        scalar worst = 0;
+        label worstFace = -1;
+        for (const label f : crossing_)
+        {
+            scalar s = (xk - Cf[f]) & nf_[f];
+            if (own[f] != celli)
+            {
+                s = -s;
+            }
+            if (s > worst)
+            {
+                worst = s;
+                worstFace = f;
+            }
+        }
+
+        label c = celli;
+        if (worstFace >= 0)
+        {
+            c =
+                mesh_.isInternalFace(worstFace)
+              ? findCell
+                (
+                    xk,
+                    own[worstFace] == celli ? nbr[worstFace] : own[worstFace]
+                )
+              : locator_.findCell(xk);
+        }
         if (c < 0)
         {
             ++nPointsOutside_;

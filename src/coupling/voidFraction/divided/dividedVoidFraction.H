@@ -38,8 +38,8 @@ Description
     particleLocator's search (exact; needed only where the domain is not
     convex). A point outside the mesh (beyond a wall, or on another
     processor) gives its share back to the particle's own cell, so the
-    solid volume is conserved. A sphere inside all face planes of its cell
-    by at least R skips the 28 look-ups.
+    solid volume is conserved. Only the faces whose planes the sphere
+    crosses are tested for each point (often none: no look-up at all).
 
 Usage
     \verbatim
@@ -82,6 +82,9 @@ class dividedVoidFraction
 
     //- Unit face normals (from the face areas at each weights())
     vectorField nf_;
+
+    //- Work list: the faces of the particle's cell its sphere crosses
+    DynamicList<label> crossing_;
 
     void beginWeights() override;
     void addParticle(const point& x, const scalar d, const label celli) override;
