@@ -14,6 +14,15 @@ Foam::dragModel::formulation readFormulation(const Foam::dictionary& dict)
     );
 }
 
+//- The voidFraction sub-dictionary, { type centre; } if absent
+Foam::dictionary voidFractionDict(const Foam::dictionary& dict)
+{
+    if (dict.found("voidFraction")) return dict.subDict("voidFraction");
+    Foam::dictionary d(dict, Foam::dictionary());
+    d.add("type", Foam::word("centre"));
+    return d;
+}
+
 Foam::vector gravity(const Foam::fvMesh& mesh)
 {
     return Foam::uniformDimensionedVectorField
@@ -41,6 +50,11 @@ Foam::vansCoupling::vansCoupling
     gas_(mesh, gravity(mesh)),
     drag_(dragModel::New(dict, readFormulation(dict))),
     locator_(mesh),
+    voidFraction_
+    (
+        voidFractionModel::New(voidFractionDict(dict), mesh, locator_)
+    ),
+    interpolation_(dict, mesh),
     gasU_(cloud.particles().addField<vector>("gasU", "m/s", 0)),
     gasAlpha_(cloud.particles().addField<scalar>("gasAlpha", "", 0, 1)),
     gasGradP_(cloud.particles().addField<vector>("gasGradP", "Pa/m", 0)),
@@ -72,35 +86,36 @@ Foam::vansCoupling::vansCoupling
 void Foam::vansCoupling::updateVoidFraction()
 {
     dem::particleStore& p = cloud_.particles();
-    nOutside_ = locator_.locate(p);
-    const label* cell = particleLocator::cellField(p).data();
-    scalarField solid(mesh_.nCells(), Zero);
-    const scalar pi = constant::mathematical::pi;
-    for (label i = 0; i < p.nOwned(); ++i)
-    {
-        if (cell[i] >= 0) solid[cell[i]] += pi*pow3(p.d()[i])/6.0;
-    }
-    solid /= mesh_.V().field();
+    locator_.locate(p);
+    nOutside_ = voidFraction_->weights(p);
+    volScalarField solid
+    (
+        IOobject("alphaP", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar(dimless, Zero)
+    );
+    voidFraction_->alphaP(solid);
     volScalarField& alpha = gas_.alpha();
     const scalar alphaMin = drag_->alphaMin();
     nClipped_ = 0;
     scalarField& a = alpha.primitiveFieldRef();
     forAll(a, c)
     {
-        a[c] = twoWay_ ? 1 - solid[c] : 1;
-        if (1 - solid[c] < alphaMin)
-        {
-            ++nClipped_;
-            if (twoWay_) a[c] = alphaMin;
-        }
+        const scalar gasFraction = 1 - solid[c];
+        if (gasFraction < alphaMin) ++nClipped_;
+        a[c] = twoWay_ ? max(gasFraction, alphaMin) : 1;
     }
     alpha.correctBoundaryConditions();
-    // The particles' own gas fraction (one-way: not the gas's)
+    // One-way: the particles' drag sees their own solid fraction
     if (!twoWay_)
     {
+        const label* cell = particleLocator::cellField(p).data();
         for (label i = 0; i < p.nOwned(); ++i)
         {
-            if (cell[i] >= 0) gasAlpha_.values()[i] = max(1 - solid[cell[i]], alphaMin);
+            if (cell[i] >= 0)
+            {
+                gasAlpha_.values()[i] = max(1 - solid[cell[i]], alphaMin);
+            }
         }
     }
 }
@@ -111,16 +126,17 @@ void Foam::vansCoupling::interpolateToParticles()
     dem::particleStore& p = cloud_.particles();
     const label n = p.nOwned();
     const label* cell = particleLocator::cellField(p).data();
-    const volVectorField gradP(gas_.rho()*fvc::grad(gas_.p()));
-    const vectorField& U = gas_.U().primitiveField();
-    const scalarField& alpha = gas_.alpha().primitiveField();
-    for (label i = 0; i < n; ++i)
+    List<vector> v;
+    interpolation_.interpolate(gas_.U(), p, v);
+    std::copy(v.begin(), v.end(), gasU_.data());
+    interpolation_.interpolateGradient(gas_.p(), p, v);
+    const scalar rho = gas_.rho().value();
+    for (label i = 0; i < n; ++i) gasGradP_.values()[i] = rho*v[i];
+    if (twoWay_)
     {
-        const label c = cell[i];
-        if (c < 0) continue;
-        gasU_.values()[i] = U[c];
-        gasGradP_.values()[i] = gradP[c];
-        if (twoWay_) gasAlpha_.values()[i] = alpha[c];
+        List<scalar> a;
+        interpolation_.interpolate(gas_.alpha(), p, a);
+        std::copy(a.begin(), a.end(), gasAlpha_.data());
     }
     scalarField dSauter(mesh_.nCells());
     UList<scalar> y(gasY_.data(), n);
@@ -142,26 +158,20 @@ void Foam::vansCoupling::exchangeMomentum(const scalar dtFluid)
     const label* cell = particleLocator::cellField(p).data();
     const vector* J = p.field<vector>("forceImpulse").data();
     const scalar* SpTime = p.field<scalar>("forceSpTime").data();
-    volScalarField& Ksl = gas_.Ksl();
-    volVectorField& Fp = gas_.Fp();
-    scalarField& K = Ksl.primitiveFieldRef();
-    vectorField& F = Fp.primitiveFieldRef();
-    K = Zero;
-    F = Zero;
+    List<vector> force(n);
+    List<scalar> coeff(n);
     vector gained(Zero);
     for (label i = 0; i < n; ++i)
     {
-        const label c = cell[i];
-        if (c < 0) continue;
-        gained += J[i];
-        K[c] += SpTime[i]/dtFluid;
-        F[c] += J[i]/dtFluid;
+        force[i] = J[i]/dtFluid;
+        coeff[i] = SpTime[i]/dtFluid;
+        if (cell[i] >= 0) gained += J[i];
     }
-    K /= mesh_.V().field();
-    F /= mesh_.V().field();
-    Ksl.correctBoundaryConditions();
-    Fp.correctBoundaryConditions();
-    const vector lost = gSum(F*mesh_.V().field())*dtFluid;
+    voidFraction_->spread(force.cdata(), gas_.Fp());
+    voidFraction_->spread(coeff.cdata(), gas_.Ksl());
+    gas_.Ksl().correctBoundaryConditions();
+    gas_.Fp().correctBoundaryConditions();
+    const vector lost = gSum(gas_.Fp().primitiveField()*mesh_.V().field())*dtFluid;
     Info<< "    momentum exchange [N s]: particles gained " << gained
         << ", gas lost " << lost << endl;
 }

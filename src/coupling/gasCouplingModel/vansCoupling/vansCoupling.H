@@ -10,19 +10,21 @@ Description
       1. particles -> mesh: every particle is located (its cell field,
          walking from its last cell) and the gas fraction is
          alpha = max(1 - alpha_p, alphaMin), alpha_p the solid volume
-         fraction of the cell (the particle's volume to its cell; clipped
-         cells counted and reported);
+         fraction of the selected voidFractionModel (centre, divided,
+         kernel; clipped cells counted and reported);
       2. gas -> particles: the gas velocity, gas fraction and pressure
-         gradient in the particle's cell, and the particle's size relative
-         to the local Sauter mean, into particle fields, frozen over the
-         step (gasParticleForce);
+         gradient interpolated to the particle (particleInterpolation:
+         cell or cellPoint), and the particle's size relative to its
+         cell's Sauter mean, into particle fields, frozen over the step
+         (gasParticleForce);
       3. the DEM sub-cycles whole steps to the end of the fluid step; the
          gas force (drag law + the formulation's pressure force) acts
          inside the integrator with the current particle velocity;
       4. the particles are located and alpha updated again, and (twoWay)
          each particle's impulse from the gas over the step, divided by
          the fluid step, and its time-averaged implicit coefficient are
-         summed per cell into Fp [N/m^3] and Ksl [kg/(m^3 s)]: the gas
+         spread with the void fraction's weights into Fp [N/m^3] and Ksl
+         [kg/(m^3 s)]: the gas
          loses, at U = U*, exactly the momentum the particles gained (the
          log prints both sums);
       5. the gas advances one PIMPLE step (vansGas).
@@ -46,6 +48,8 @@ Usage
         formulation   | A or B                                | no       | A
         drag          | drag law (see dragModel)              | yes      |
         alphaMin      | lower limit of the gas fraction, in (0, 1) | no  | 0.3
+        voidFraction  | dictionary, see voidFractionModel     | no       | { type centre; }
+        interpolation | cell or cellPoint                     | no       | cell
     \endtable
     \verbatim
     gasCoupling twoWay;
@@ -54,6 +58,8 @@ Usage
         formulation A;
         drag        Gidaspow;
         alphaMin    0.3;
+        voidFraction { type divided; }
+        interpolation cellPoint;
     }
     \endverbatim
     The case needs 0/U and 0/p (kinematic, [m^2/s^2]),
@@ -71,6 +77,8 @@ SourceFiles
 #include "vansGas.H"
 #include "dragModel.H"
 #include "particleLocator.H"
+#include "voidFractionModel.H"
+#include "particleInterpolation.H"
 
 namespace Foam
 {
@@ -83,6 +91,8 @@ class vansCoupling
     vansGas gas_;
     autoPtr<dragModel> drag_;
     particleLocator locator_;
+    autoPtr<voidFractionModel> voidFraction_;
+    particleInterpolation interpolation_;
     dem::particleField<vector>& gasU_;
     dem::particleField<scalar>& gasAlpha_;
     dem::particleField<vector>& gasGradP_;
