@@ -2,6 +2,7 @@
 # this file only registers them:
 #   - every GoogleTest executable in platforms/$WM_OPTIONS/tests
 #   - every tutorial, run cut short by tutorials/Alltest -case <name>
+#   - every script tests/scripts/*Test (setup, case-level bad input)
 cmake_minimum_required(VERSION 3.16)
 project(dpmFoamTests NONE)
 enable_testing()
@@ -36,6 +37,13 @@ foreach(exe ${unitTests})
             set_tests_properties(${name}.${suite}.${case} PROPERTIES TIMEOUT 600)
         endif()
     endforeach()
+endforeach()
+
+file(GLOB scriptTests "${DPMFOAM_DIR}/tests/scripts/*Test")
+foreach(script ${scriptTests})
+    get_filename_component(name "${script}" NAME)
+    add_test(NAME script.${name} COMMAND "${script}")
+    set_tests_properties(script.${name} PROPERTIES TIMEOUT 900)
 endforeach()
 
 file(GLOB tutorialDirs LIST_DIRECTORIES true "${DPMFOAM_DIR}/tutorials/*")
