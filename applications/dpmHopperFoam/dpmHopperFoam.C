@@ -25,6 +25,7 @@ Usage
 #include "gasCouplingModel.H"
 #include "demCaseFunctions.H"
 #include "demCheckpoint.H"
+#include "sigFpe.H"
 
 using namespace Foam;
 
@@ -58,6 +59,9 @@ int main(int argc, char *argv[])
         )
     );
 
+    // Read without floating-point traps: a number that overflows (1e400)
+    // is then a reading error naming the entry, not a SIGFPE in the parser
+    sigFpe::unset();
     IOdictionary demProperties
     (
         IOobject
@@ -66,6 +70,8 @@ int main(int argc, char *argv[])
             IOobject::MUST_READ_IF_MODIFIED, IOobject::NO_WRITE
         )
     );
+    sigFpe::set();
+    demCaseFunctions::check(demProperties);
     uniformDimensionedVectorField g
     (
         IOobject("g", runTime.constant(), mesh, IOobject::MUST_READ)
@@ -73,7 +79,7 @@ int main(int argc, char *argv[])
 
     dem::demCloud cloud
     (
-        demProperties, g.value(), runTime.constant()/"triSurface"
+        demProperties, g.value(), runTime.constantPath()/"triSurface"
     );
     demCaseFunctions caseFunctions
     (
@@ -82,6 +88,7 @@ int main(int argc, char *argv[])
     autoPtr<gasCouplingModel> coupling =
         gasCouplingModel::New(demProperties, mesh, cloud);
 
+    caseFunctions.checkTimeSteps();
     dem::runMonitor monitor(cloud);
     Info<< "\nStarting time loop\n" << endl;
 
@@ -91,6 +98,7 @@ int main(int argc, char *argv[])
         const label n0 = cloud.particles().nOwned();
         const label nSteps = coupling->evolve(runTime.value());
         monitor.addSteps(nSteps, (n0 + cloud.particles().nOwned())/2);
+        caseFunctions.removeLost();
 
         Info<< "Time = " << runTime.timeName() << ", " << nSteps
             << " DEM steps" << nl;

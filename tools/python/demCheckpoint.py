@@ -5,13 +5,23 @@
     c = load("checkpoints/demState_0.5.h5")   # dict of numpy arrays
     c["particles"]["x"], c["phases"]["name"], c["attrs"]["time"]
 
-CLI:  demCheckpoint.py FILE [--verify]   prints a summary
+load() verifies every dataset's checksum (verify=False skips it) and
+raises CheckpointError for a missing, truncated, incomplete or corrupt
+file, with a one-line message naming the file and the object.
+
+CLI:  demCheckpoint.py FILE [--no-verify]   prints a summary; on a bad file
+      one line "demCheckpoint.py: ERROR: ..." and exit status 1
 """
 import sys
 import numpy as np
 import h5py
 
 _PHI = np.uint64(0x9E3779B97F4A7C15)
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be read: missing, not HDF5, truncated,
+    incomplete, corrupt or of another layout."""
 
 
 def _mix(z):
@@ -38,7 +48,7 @@ def _read(ds, verify):
             raw = v.rstrip(b"\0")
         want = int(np.int64(ds.attrs["checksum"]).view(np.uint64))
         if checksum(raw) != want:
-            raise ValueError("%s: checksum mismatch (corrupt)" % ds.name)
+            raise CheckpointError("%s: checksum mismatch (corrupt)" % ds.name)
     if isinstance(v, bytes):
         return v.rstrip(b"\0").decode()
     if v.dtype.kind == "S":
@@ -46,12 +56,24 @@ def _read(ds, verify):
     return v
 
 
-def load(path, verify=False):
-    """Return the checkpoint as nested dicts of numpy arrays/strings."""
+def load(path, verify=True):
+    """Return the checkpoint as nested dicts of numpy arrays/strings;
+    CheckpointError if it cannot be read or (verify) does not verify."""
+    try:
+        return _load(path, verify)
+    except CheckpointError as e:
+        raise CheckpointError("%s: %s" % (path, e)) from None
+    except (OSError, KeyError, ValueError, TypeError) as e:
+        msg = str(e).splitlines()[0] if str(e) else type(e).__name__
+        raise CheckpointError("%s: cannot be read (%s): not a complete "
+                              "dpmFoam checkpoint" % (path, msg)) from None
+
+
+def _load(path, verify):
     out = {}
     with h5py.File(path, "r") as f:
         if f.attrs.get("complete", 0) != 1:
-            raise ValueError("%s: incomplete checkpoint" % path)
+            raise CheckpointError("incomplete checkpoint")
         out["attrs"] = {k: (v.decode() if isinstance(v, bytes) else v)
                         for k, v in f.attrs.items()}
 
@@ -68,7 +90,11 @@ def main(argv):
     if not argv or argv[0] in ("-h", "--help"):
         print(__doc__)
         return 0
-    c = load(argv[0], verify="--verify" in argv)
+    try:
+        c = load(argv[0], verify="--no-verify" not in argv)
+    except CheckpointError as e:
+        print("demCheckpoint.py: ERROR: %s" % e, file=sys.stderr)
+        return 1
     a = c["attrs"]
     p = c["particles"]
     print("%s: t = %g s, step %d, dt = %g s, %d particles"
@@ -87,6 +113,7 @@ def main(argv):
     if "ledger" in c:
         print("  ledger: inserted", list(c["ledger"]["nInserted"]),
               "removed", list(c["ledger"]["nRemoved"]),
+              "lost", list(c["ledger"].get("nLost", [])),
               "events", len(c["ledger"]["events"]["id"]))
     print("  demProperties hash", a["demPropertiesHash"], "|", a["program"])
     return 0

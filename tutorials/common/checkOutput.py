@@ -6,11 +6,14 @@
   the positions file and carries the fields d and U;
 - vtkXMLPolyDataReader on every .vtp of VTK/<cloud>.pvd, checked against
   the .pvd's list (times ascending, files present, same count as the
-  lagrangian cloud at the latest time).
+  lagrangian cloud at the latest time);
+- log.dpmHopperFoam: no particle was lost (left the domain away from an
+  outlet): the summary's lost count is zero at every report.
 
 usage: checkOutput.py caseDir [cloudName]     exit status 1 on failure
 """
 import os
+import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -63,11 +66,32 @@ def lagrangian_block(output, cloud):
     return None
 
 
+def check_no_loss(case):
+    """Zero lost particles in every summary line of log.dpmHopperFoam."""
+    log = os.path.join(case, "log.dpmHopperFoam")
+    if not os.path.isfile(log):
+        fail("no " + log)
+    counts = []
+    with open(log) as f:
+        for line in f:
+            m = re.search(r"particles lost \(left the domain away from an "
+                          r"outlet\): (\d+)", line)
+            if m:
+                counts.append(int(m.group(1)))
+    if not counts:
+        fail(log + " has no lost-particle summary")
+    if max(counts) != 0:
+        fail("%d particles left the domain away from an outlet (%s)"
+             % (max(counts), log))
+    return len(counts)
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     case = os.path.abspath(sys.argv[1])
     cloud = sys.argv[2] if len(sys.argv) > 2 else "demCloud"
+    nReports = check_no_loss(case)
     t, tname = latest_time(case, cloud)
     n = count_positions(os.path.join(case, tname, "lagrangian", cloud,
                                      "positions"))
@@ -121,8 +145,9 @@ def main():
         if last.GetPointData().GetArray(field) is None:
             fail("no %s in the last .vtp" % field)
     print("checkOutput.py: t = %s: %d particles with d and U read by "
-          "vtkOpenFOAMReader; %d .vtp files of %s read back"
-          % (tname, n, len(sets), os.path.basename(pvd)))
+          "vtkOpenFOAMReader; %d .vtp files of %s read back; no particle "
+          "lost in %d reports" % (tname, n, len(sets), os.path.basename(pvd),
+                                  nReports))
 
 
 if __name__ == "__main__":

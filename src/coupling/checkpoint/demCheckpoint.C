@@ -6,8 +6,11 @@
 #include "Time.H"
 #include "foamVersion.H"
 #include <cstdio>
+#include <cstring>
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
+#include <cerrno>
 #include <algorithm>
 #include <map>
 
@@ -62,6 +65,25 @@ void syncFile(const Foam::fileName& f)
 } // End anonymous namespace
 
 
+void Foam::demCheckpoint::checkDirectory(const fileName& dir)
+{
+    if (dir.empty() || isDir(dir)) return;
+    if (exists(dir, false, false))
+    {
+        FatalErrorInFunction
+            << "Cannot write checkpoints: " << dir << " exists and is not a "
+            << "directory. Move it away, or set checkpoint { write false; } "
+            << "in demProperties" << exit(FatalError);
+    }
+    if (!mkDir(dir))
+    {
+        FatalErrorInFunction
+            << "Cannot create the checkpoint directory " << dir << ": "
+            << std::strerror(errno) << exit(FatalError);
+    }
+}
+
+
 std::string Foam::demCheckpoint::hash(const std::string& s)
 {
     std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -112,7 +134,7 @@ void Foam::demCheckpoint::write
     const dem::materialTable& mats = cloud.materials();
     const label n = p.nOwned();
 
-    if (!file.path().empty() && !isDir(file.path())) mkDir(file.path());
+    checkDirectory(file.path());
     const fileName tmp(file + ".tmp" + Foam::name(label(::getpid())));
     {
         h5Io::file h = h5Io::file::create(tmp);
@@ -251,6 +273,19 @@ void Foam::demCheckpoint::write
             h.write("/ledger/events/phase", eph);
             h.write("/ledger/events/d", ed, "m");
             h.write("/ledger/events/m", em, "kg");
+            std::vector<i64> nLost(nPh);
+            std::vector<double> mLost(nPh);
+            std::vector<dem::massLedger::exactMass> eLost(nPh);
+            for (label ph = 0; ph < nPh; ++ph)
+            {
+                nLost[ph] = ledger->nLost(ph);
+                mLost[ph] = ledger->massLost(ph);
+                eLost[ph] = ledger->exactLost(ph);
+            }
+            h.write("/ledger/nLost", nLost);
+            h.write("/ledger/massLost", mLost, "kg");
+            const std::vector<i64> wl = splitExact(eLost);
+            h.write("/ledger/exactLost", wl.data(), nPh, 2, "2^-100 kg");
         }
 
         h.attribute("/", "complete", i64(1));
@@ -384,6 +419,17 @@ Foam::demCheckpoint::data Foam::demCheckpoint::read(const fileName& file)
         {
             c.events.push_back({et[k], eid[k], label(eph[k]), ed[k], em[k]});
         }
+        if (h.exists("/ledger/nLost"))
+        {
+            const std::vector<i64> nLost = h.readInts("/ledger/nLost", 1);
+            c.nLost.assign(nLost.begin(), nLost.end());
+            c.mLost = joinExact(h.readInts("/ledger/exactLost", 2));
+        }
+        else
+        {
+            c.nLost.assign(c.nInserted.size(), 0);
+            c.mLost.assign(c.nInserted.size(), 0);
+        }
     }
     return c;
 }
@@ -443,6 +489,79 @@ Foam::fileName Foam::demCheckpoint::latestValid(const fileName& dir)
             << endl;
     }
     return fileName::null;
+}
+
+
+std::vector<Foam::fileName> Foam::demCheckpoint::purge
+(
+    const fileName& dir,
+    const label keep,
+    const scalar t,
+    const fileName& protect,
+    std::set<std::string>& complete
+)
+{
+    std::vector<fileName> deleted;
+    if (keep < 1) return deleted;
+    const auto files = list(dir);
+    const scalar tol = 1e-9*max(scalar(1), mag(t));
+    label nComplete = 0;
+    for (auto it = files.rbegin(); it != files.rend(); ++it)
+    {
+        if (it->first > t + tol) continue;
+        const fileName& f = it->second;
+        if (nComplete < keep)
+        {
+            if (!complete.count(f))
+            {
+                std::string why;
+                if (!valid(f, why)) continue;
+                complete.insert(f);
+            }
+            ++nComplete;
+        }
+        else if (f != protect && Foam::rm(f))
+        {
+            complete.erase(f);
+            deleted.push_back(f);
+        }
+    }
+    return deleted;
+}
+
+
+std::vector<Foam::fileName> Foam::demCheckpoint::removeStaleTmp
+(
+    const fileName& dir
+)
+{
+    std::vector<fileName> removed;
+    for (const fileName& f : readDir(dir, fileName::FILE, false))
+    {
+        const std::string s(f);
+        const auto k = s.rfind(".h5.tmp");
+        if (s.compare(0, 9, "demState_") != 0 || k == std::string::npos)
+        {
+            continue;
+        }
+        const std::string pidText = s.substr(k + 7);
+        if
+        (
+            pidText.empty()
+         || pidText.find_first_not_of("0123456789") != std::string::npos
+        )
+        {
+            continue;
+        }
+        const long pid = std::stol(pidText);
+        // A running writer (another run of the case) keeps its file
+        if (pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM))
+        {
+            continue;
+        }
+        if (Foam::rm(dir/f)) removed.push_back(dir/f);
+    }
+    return removed;
 }
 
 
@@ -597,6 +716,7 @@ void Foam::demCheckpoint::restore
     if (ledger && d.hasLedger)
     {
         ledger->setState(d.nInserted, d.nRemoved, d.mInserted, d.mRemoved, d.events);
+        ledger->setLost(d.nLost, d.mLost);
     }
 }
 
@@ -685,6 +805,11 @@ Foam::fileName Foam::demCheckpoint::selectStart(Time& runTime)
 {
     const fileName dir = runTime.path()/"checkpoints";
     if (!isDir(dir)) return fileName::null;
+    for (const fileName& f : removeStaleTmp(dir))
+    {
+        Info<< "Removed " << f.name() << ", a checkpoint an interrupted "
+            << "write left incomplete" << endl;
+    }
     const word startFrom =
         runTime.controlDict().getOrDefault<word>("startFrom", "latestTime");
     fileName file;
@@ -697,7 +822,9 @@ Foam::fileName Foam::demCheckpoint::selectStart(Time& runTime)
             {
                 WarningInFunction
                     << "No complete checkpoint in " << dir << ": the run "
-                    << "starts from time " << runTime.timeName() << endl;
+                    << "starts from time " << runTime.timeName()
+                    << " (from its lagrangian cloud, if written: a restart "
+                    << "that is not exact)" << endl;
             }
             return file;
         }

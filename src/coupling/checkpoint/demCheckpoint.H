@@ -14,7 +14,7 @@ Description
     time step, skin, neighbour builds, displacement bound), the wall
     displacements, the state dictionary of every cloudFunction (OpenFOAM
     dictionary text, 17 digits), the mass ledger (counts, fixed-point
-    masses, removal events), the phase table and demProperties (text and
+    masses, removal events, lost particles), the phase table and demProperties (text and
     FNV-1a hash).
 
     Exact restart: write() first calls demCloud::prepareCheckpoint() (a
@@ -40,6 +40,7 @@ SourceFiles
 #include <string>
 #include <vector>
 #include <utility>
+#include <set>
 
 namespace Foam
 {
@@ -84,6 +85,9 @@ public:
         std::vector<label> nInserted, nRemoved;
         std::vector<dem::massLedger::exactMass> mInserted, mRemoved;
         std::vector<dem::massLedger::event> events;
+        //- Lost particles (absent from files of earlier versions: zero)
+        std::vector<label> nLost;
+        std::vector<dem::massLedger::exactMass> mLost;
 
         label size() const { return label(id.size()); }
     };
@@ -93,6 +97,10 @@ public:
 
     //- Dictionary as text with 17 significant digits
     static std::string toText(const dictionary& d);
+
+    //- Create the checkpoint directory if needed; FatalError naming the
+    //  cause if it cannot be (a file of that name, permissions)
+    static void checkDirectory(const fileName& dir);
 
     //- checkpoints/demState_<timeName>.h5 under dir
     static fileName fileFor(const fileName& dir, const word& timeName);
@@ -121,6 +129,25 @@ public:
     //- The latest checkpoint of dir that verifies (warning for every
     //  newer one that does not); empty if none
     static fileName latestValid(const fileName& dir);
+
+    //- Retention: delete the checkpoints of dir that are older than the
+    //  keep (>= 1) latest complete ones at or before time t. Checkpoints
+    //  after t (of an earlier, longer run) are left alone, and so is
+    //  protect (the one the run restarted from). A file in complete (those
+    //  this run wrote) counts as complete, any other is verified (read())
+    //  once and added to complete if it verifies. Returns the deleted files
+    static std::vector<fileName> purge
+    (
+        const fileName& dir,
+        const label keep,
+        const scalar t,
+        const fileName& protect,
+        std::set<std::string>& complete
+    );
+
+    //- Delete <dir>/demState_*.h5.tmp<pid> files that an interrupted
+    //  write left (their process no longer runs); returns them
+    static std::vector<fileName> removeStaleTmp(const fileName& dir);
 
     //- FatalError unless the file's phase table equals the case's
     //  (names in order, densities), naming the mismatch

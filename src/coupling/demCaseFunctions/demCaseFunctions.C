@@ -7,6 +7,206 @@
 #include "IOdictionary.H"
 #include "OSspecific.H"
 #include "demCheckpoint.H"
+#include "domainGuard.H"
+#include "demDictRead.H"
+#include "IFstream.H"
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iterator>
+#include <regex>
+
+namespace
+{
+
+//- Top-level entries of demProperties that are case variables: used as
+//  $name in its file, or entries of a file it #includes (caseSettings)
+Foam::wordList caseVariables(const Foam::dictionary& demDict)
+{
+    using namespace Foam;
+    wordList vars;
+    const fileName file(demDict.name());
+    std::ifstream in(file);
+    if (file.empty() || !in) return vars;
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    for (const entry& e : demDict)
+    {
+        if (text.find("$" + e.keyword()) != std::string::npos)
+        {
+            vars.append(e.keyword());
+        }
+    }
+    const std::regex include("#include[ \t]+\"([^\"]+)\"");
+    for
+    (
+        std::sregex_iterator it(text.begin(), text.end(), include), end;
+        it != end;
+        ++it
+    )
+    {
+        const fileName inc(file.path()/fileName((*it)[1].str()).expand());
+        if (!isFile(inc)) continue;
+        IFstream is(inc);
+        const dictionary d(is);
+        for (const entry& e : d) vars.append(e.keyword());
+    }
+    return vars;
+}
+
+//- Every entry of demProperties must be known (or a case variable)
+void checkDemProperties(const Foam::dictionary& d)
+{
+    using namespace Foam;
+    wordList known
+    ({
+        "contactModel", "rollingModel", "timeStep", "collisionTimeRatio",
+        "skin", "reorderInterval", "phases", "wallMaterials", "interactions",
+        "walls", "injection", "outlets", "monitors", "domain", "output",
+        "checkpoint", "initialPacking", "gasCoupling"
+    });
+    for (const char* model : {"contactModel", "rollingModel", "gasCoupling"})
+    {
+        word type;
+        if (d.readIfPresent(model, type)) known.append(type + "Coeffs");
+    }
+    dem::checkKeywords(d, known, caseVariables(d));
+    const std::pair<const char*, wordList> subs[] =
+    {
+        {"output", wordList({"cloudName", "writeVTK", "compressionLevel"})},
+        {"checkpoint", wordList({"write", "checkpointWallInterval", "keep"})},
+        {"initialPacking", wordList({"file", "phases", "offset"})},
+        {"domain", wordList({"min", "max"})}
+    };
+    for (const auto& sub : subs)
+    {
+        if (d.isDict(sub.first)) dem::checkKeywords(d.subDict(sub.first), sub.second);
+    }
+}
+
+//- Names defined twice in the top-level block 'block' of a dictionary
+//  file (OpenFOAM merges them silently, the later entries winning)
+Foam::wordList duplicatesIn(const Foam::fileName& file, const std::string& block)
+{
+    Foam::wordList dups;
+    std::ifstream in(file);
+    if (file.empty() || !in) return dups;
+    const std::string raw((std::istreambuf_iterator<char>(in)), {});
+    // Strip comments, keep strings
+    std::string t;
+    for (size_t i = 0; i < raw.size(); ++i)
+    {
+        if (raw[i] == '"')
+        {
+            const size_t j = raw.find('"', i + 1);
+            t += raw.substr(i, j == std::string::npos ? j : j - i + 1);
+            if (j == std::string::npos) break;
+            i = j;
+        }
+        else if (raw.compare(i, 2, "//") == 0)
+        {
+            i = raw.find('\n', i);
+            if (i == std::string::npos) break;
+            t += '\n';
+        }
+        else if (raw.compare(i, 2, "/*") == 0)
+        {
+            i = raw.find("*/", i + 2);
+            if (i == std::string::npos) break;
+            ++i;
+            t += ' ';
+        }
+        else
+        {
+            t += raw[i];
+        }
+    }
+    // Keywords at depth 1 inside the top-level block
+    Foam::label depth = 0;
+    bool inBlock = false, expectKey = true;
+    std::string lastWord;
+    std::vector<std::string> seen;
+    for (size_t i = 0; i < t.size(); ++i)
+    {
+        const char c = t[i];
+        if (c == '{')
+        {
+            if (depth == 0 && lastWord == block) inBlock = true;
+            ++depth;
+            expectKey = true;
+            lastWord.clear();
+        }
+        else if (c == '}')
+        {
+            if (--depth == 0) inBlock = false;
+            expectKey = true;
+        }
+        else if (c == ';')
+        {
+            expectKey = true;
+            lastWord.clear();
+        }
+        else if (c == '#' && expectKey)
+        {
+            // A directive (#include ...) ends with its line
+            i = t.find('\n', i);
+            if (i == std::string::npos) break;
+        }
+        else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_')
+        {
+            size_t j = i;
+            while
+            (
+                j < t.size()
+             && !std::isspace(static_cast<unsigned char>(t[j]))
+             && t[j] != '{' && t[j] != '}' && t[j] != ';'
+            )
+            {
+                ++j;
+            }
+            const std::string w(t.substr(i, j - i));
+            if (expectKey)
+            {
+                if (inBlock && depth == 1)
+                {
+                    if (std::find(seen.begin(), seen.end(), w) != seen.end())
+                    {
+                        dups.append(w);
+                    }
+                    seen.push_back(w);
+                }
+                lastWord = w;
+                expectKey = false;
+            }
+            i = j - 1;
+        }
+        else if (!std::isspace(static_cast<unsigned char>(c)))
+        {
+            expectKey = false;
+        }
+    }
+    return dups;
+}
+
+} // End anonymous namespace
+
+
+void Foam::demCaseFunctions::check(const dictionary& demDict)
+{
+    for (const char* block : {"phases", "wallMaterials"})
+    {
+        const wordList dups(duplicatesIn(demDict.name(), block));
+        if (!dups.empty())
+        {
+            FatalIOErrorInFunction(demDict)
+                << "'" << block << "' defines " << dups.first() << " more "
+                << "than once (duplicate names: " << dups << "): OpenFOAM "
+                << "would merge them, the later entries winning. Give every "
+                << "phase and wall material its own name"
+                << exit(FatalIOError);
+        }
+    }
+    checkDemProperties(demDict);
+}
 
 Foam::demCaseFunctions::demCaseFunctions
 (
@@ -31,11 +231,36 @@ Foam::demCaseFunctions::demCaseFunctions
     ),
     wallInterval_
     (
-        demDict.subOrEmptyDict("checkpoint")
-            .getOrDefault<scalar>("checkpointWallInterval", 0)
+        dem::readScalarInRangeOrDefault
+        (
+            demDict.subOrEmptyDict("checkpoint"), "checkpointWallInterval",
+            0, 0, dem::unbounded
+        )
     ),
-    lastCheckpointWall_(mesh.time().elapsedClockTime())
+    lastCheckpointWall_(mesh.time().elapsedClockTime()),
+    keep_(0),
+    restartFile_(restartCheckpoint),
+    complete_()
 {
+    {
+        const dictionary cd(demDict.subOrEmptyDict("checkpoint"));
+        const label purge =
+            mesh.time().controlDict().getOrDefault<label>("purgeWrite", 0);
+        keep_ = label
+        (
+            dem::readScalarInRangeOrDefault(cd, "keep", max(purge, 0), 0, 1e9)
+        );
+        if (scalar(keep_) != cd.getOrDefault<scalar>("keep", keep_))
+        {
+            FatalIOErrorInFunction(cd)
+                << "Entry 'keep' must be a whole number of checkpoints, not "
+                << cd.get<scalar>("keep") << exit(FatalIOError);
+        }
+        if (writeCheckpoints_)
+        {
+            demCheckpoint::checkDirectory(mesh.time().path()/"checkpoints");
+        }
+    }
     if (outputDict_.getOrDefault<bool>("writeVTK", true))
     {
         vtkWriter_.reset
@@ -49,7 +274,20 @@ Foam::demCaseFunctions::demCaseFunctions
     cloud_.setTime(mesh.time().value(), 0);
     const Time& runTime = mesh.time();
     // Mesh patches named in demProperties, checked before any DEM step
-    const dictionary resolved(meshPatchResolver(mesh).resolve(demDict));
+    dictionary resolved(meshPatchResolver(mesh).resolve(demDict));
+    if (!resolved.found("domain"))
+    {
+        // The mesh's bounding box, widened by a hair (a particle on the
+        // boundary is in), at full precision
+        boundBox bb(mesh.bounds());
+        const vector tol(vector::uniform(1e-9*mag(bb.span())));
+        const unsigned prec = IOstream::defaultPrecision(17);
+        dictionary box;
+        box.add("min", point(bb.min() - tol));
+        box.add("max", point(bb.max() + tol));
+        IOstream::defaultPrecision(prec);
+        resolved.add("domain", box);
+    }
     if (!restartCheckpoint.empty())
     {
         // Exact restart: particles first (the ledger books them), then the
@@ -73,6 +311,7 @@ Foam::demCaseFunctions::demCaseFunctions
             cloud_, resolved, runTime.path(), runTime.path()/"postProcessing"
         );
         demCheckpoint::restore(d, cloud_, ledger_.get());
+        guardMesh();
         Info<< "Restarted " << d.size() << " particles from checkpoint "
             << restartCheckpoint << " (DEM step " << d.engine.step
             << ", t = " << d.engine.time << " s)" << nl << endl;
@@ -87,9 +326,22 @@ Foam::demCaseFunctions::demCaseFunctions
     (
         cloud_, resolved, runTime.path(), runTime.path()/"postProcessing"
     );
+    guardMesh();
     if (restarted)
     {
         readState();
+    }
+}
+
+
+void Foam::demCaseFunctions::guardMesh()
+{
+    if (dem::domainGuard* guard = dem::domainGuard::find(cloud_))
+    {
+        guard->setInsideTest
+        (
+            [this](const point& x) { return mesh_.findCell(x) >= 0; }
+        );
     }
 }
 
@@ -108,9 +360,20 @@ void Foam::demCaseFunctions::writeCheckpoint()
         runTime.timeIndex(), runTime.timeName()
     );
     lastCheckpointWall_ = runTime.elapsedClockTime();
+    complete_.insert(file);
     Info<< "Wrote checkpoint " << file.name() << " ("
         << cloud_.particles().nOwned() << " particles) in "
         << 1e3*clock.timeIncrement() << " ms" << endl;
+    const std::vector<fileName> deleted = demCheckpoint::purge
+    (
+        file.path(), keep_, runTime.value(), restartFile_, complete_
+    );
+    if (!deleted.empty())
+    {
+        Info<< "    kept the " << keep_ << " latest checkpoints, deleted";
+        for (const fileName& f : deleted) Info<< ' ' << f.name();
+        Info<< endl;
+    }
 }
 
 
@@ -126,6 +389,53 @@ void Foam::demCaseFunctions::checkpointIfDue()
     }
 }
 
+
+
+void Foam::demCaseFunctions::checkTimeSteps()
+{
+    const Time& runTime = mesh_.time();
+    const scalar deltaT = runTime.deltaTValue();
+    if (!(deltaT > 0) || !(runTime.endTime().value() > runTime.startTime().value()))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "deltaT " << deltaT << " must be > 0 and endTime "
+            << runTime.endTime().value() << " after the start time "
+            << runTime.startTime().value() << exit(FatalIOError);
+    }
+    // A restarted engine keeps its saved step (exact restart)
+    if (!(cloud_.deltaT() > 0)) cloud_.setTimeStep();
+    const scalar dt = cloud_.deltaT();
+    if (dt > deltaT*(1 + 1e-9))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "The DEM time step " << dt << " s (collision time "
+            << cloud_.collisionTime() << " s) is larger than the fluid "
+            << "deltaT " << deltaT << " s, the interval the DEM sub-cycles "
+            << "to: the DEM would overshoot every fluid step." << nl
+            << "    Make deltaT at least " << dt << " s, or check the "
+            << "particle sizes, densities and stiffnesses in demProperties"
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::demCaseFunctions::removeLost()
+{
+    dem::domainGuard* guard = dem::domainGuard::find(cloud_);
+    if (!guard) return;
+    const dem::particleStore& p = cloud_.particles();
+    if (cells_.size() != p.nOwned())
+    {
+        cells_.setSize(p.nOwned(), -1);
+    }
+    if (locator_.locate(p, cells_) == 0) return;
+    guard->removeLost
+    (
+        cloud_, [this](label i) { return cells_[i] < 0; }, "the mesh"
+    );
+    // Removal moved particles: their seeds are stale (only costs a search)
+    cells_.setSize(p.nOwned());
+}
 
 
 void Foam::demCaseFunctions::readState()
@@ -216,6 +526,12 @@ bool Foam::demCaseFunctions::readRestart()
     cells_ = reader.cells();
     Info<< "Read " << reader.size() << " particles of cloud " << cloudName_
         << " at time " << mesh_.time().timeName() << nl << endl;
+    WarningInFunction
+        << "Restart from the lagrangian cloud of time "
+        << mesh_.time().timeName() << ", not from a checkpoint: the "
+        << "continuation is not exact (contact histories and forces are "
+        << "not in the lagrangian output; the mass ledger starts again "
+        << "from the particles present)" << endl;
     return true;
 }
 
@@ -231,6 +547,15 @@ void Foam::demCaseFunctions::report(Ostream& os) const
             << '/' << ledger_->massRemoved(ph);
     }
     os  << endl;
+    label nLost = 0;
+    scalar mLost = 0;
+    for (label ph = 0; ph < mats.nPhases(); ++ph)
+    {
+        nLost += ledger_->nLost(ph);
+        mLost += ledger_->massLost(ph);
+    }
+    os  << "    particles lost (left the domain away from an outlet): "
+        << nLost << " (" << mLost << " kg)" << endl;
 }
 
 

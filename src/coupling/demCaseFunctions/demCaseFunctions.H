@@ -12,6 +12,17 @@ Description
     (<time>/lagrangian/<cloudName>) and as VTK (VTK/<cloudName>_<i>.vtp
     with the series VTK/<cloudName>.pvd), and print what writing cost.
 
+    Every entry of demProperties must be known: an unknown one (a typo)
+    is an error naming the nearest known keyword. Top-level entries used
+    as $variables in the file or defined in a file it #includes
+    (caseSettings) are case variables and allowed.
+
+    A particle that leaves the domain away from an outlet is removed at
+    once and counted as lost (dem::domainGuard): the domain is the box
+    'domain { min ..; max ..; }' of demProperties, by default the mesh's
+    bounding box (checked after every DEM step), and the mesh itself
+    (checked at every fluid step, removeLost()).
+
 Usage
     In constant/demProperties:
     \table
@@ -29,16 +40,21 @@ Usage
     time, <case>/checkpoints/demState_<time>.h5. A restart (see
     demCheckpoint::selectStart) continues exactly from it. A fresh start
     can take the particles of another case's checkpoint (initialPacking).
+    Retention: after each checkpoint only the keep latest complete ones
+    are kept (demCheckpoint::purge; never the one the run restarted
+    from); keep defaults to controlDict's purgeWrite (0: keep all), which
+    OpenFOAM applies to the time directories (the lagrangian cloud).
     \table
         Property               | Description                | Required | Default
         checkpoint/write       | write checkpoints          | no       | true
         checkpoint/checkpointWallInterval | wall-clock interval [s], 0 off | no | 0
+        checkpoint/keep        | checkpoints kept, 0 all    | no       | purgeWrite
         initialPacking/file    | checkpoint to take the particles from | no |
         initialPacking/phases  | phase names to take        | no       | all
         initialPacking/offset  | translation [m]            | no       | (0 0 0)
     \endtable
     \verbatim
-    checkpoint { write true; checkpointWallInterval 3600; }
+    checkpoint { write true; checkpointWallInterval 3600; keep 2; }
     initialPacking { file "../settled/checkpoints/demState_0.5.h5"; }
     \endverbatim
 
@@ -56,6 +72,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "massLedger.H"
 #include <memory>
+#include <set>
 
 namespace Foam
 {
@@ -75,11 +92,18 @@ class demCaseFunctions
     bool writeCheckpoints_;
     scalar wallInterval_;
     scalar lastCheckpointWall_;
+    //- Checkpoints kept (0: all); the restart source; files known complete
+    label keep_;
+    fileName restartFile_;
+    std::set<std::string> complete_;
 
     //- Read the cloud and the functions' state of the start time
     bool readRestart();
     void readState();
     void writeState() const;
+
+    //- Give the domain guard the mesh as its inside test
+    void guardMesh();
 
 public:
 
@@ -91,13 +115,28 @@ public:
         const fileName& restartCheckpoint = fileName::null
     );
 
+    //- Check demProperties before anything is built from it: every entry
+    //- known (else the nearest known keyword is named), phase and wall
+    //- material names unique in the file
+    static void check(const dictionary& demDict);
+
+    //- FatalIOError unless deltaT > 0, endTime > startTime and the DEM
+    //- step fits in deltaT (the DEM sub-cycles to each fluid step); call
+    //- once the particles of the start are in the cloud
+    void checkTimeSteps();
+
     //- Write a checkpoint of the current time
     void writeCheckpoint();
 
     //- Write a checkpoint if the wall-clock interval has passed
     void checkpointIfDue();
 
-    //- Print the insertion and discharge summary
+    //- Remove, as lost, the particles outside the mesh that no outlet
+    //- claims (see dem::domainGuard; the guard checks the domain box,
+    //- by default the mesh's bounding box, after every DEM step)
+    void removeLost();
+
+    //- Print the insertion, discharge and loss summary
     void report(Ostream& os) const;
 
     //- Write the cloud at the current (write) time

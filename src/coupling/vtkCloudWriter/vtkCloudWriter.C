@@ -125,6 +125,37 @@ void Foam::vtkCloudWriter::readCollection()
 }
 
 
+void Foam::vtkCloudWriter::purge()
+{
+    const label keep =
+        time_.controlDict().getOrDefault<label>("purgeWrite", 0);
+    if (keep <= 0) return;
+    std::vector<scalar> times;
+    for (const entry& e : entries_)
+    {
+        if (times.empty() || e.time != times.back()) times.push_back(e.time);
+    }
+    if (label(times.size()) <= keep) return;
+    const scalar oldest = times[times.size() - keep];
+    std::vector<entry> kept;
+    for (const entry& e : entries_)
+    {
+        if (e.time < oldest)
+        {
+            if (Pstream::master() || Pstream::myProcNo() == e.part)
+            {
+                Foam::rm(vtkDir()/e.file);
+            }
+        }
+        else
+        {
+            kept.push_back(e);
+        }
+    }
+    entries_ = kept;
+}
+
+
 void Foam::vtkCloudWriter::writeCollection() const
 {
     const fileName tmp(collectionFile() + ".tmp");
@@ -320,6 +351,7 @@ Foam::fileName Foam::vtkCloudWriter::write(const dem::particleStore& p)
     {
         entries_.push_back(entry{t, part, relFile(part)});
     }
+    purge();
 
     if (Pstream::master())
     {

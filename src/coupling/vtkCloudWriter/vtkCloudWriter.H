@@ -11,6 +11,8 @@ Description
     \endverbatim
     (<cloudName>_<timeIndex>_<proc>.vtp in parallel) and the ParaView
     collection <case>/VTK/<cloudName>.pvd listing every written time.
+    With controlDict's purgeWrite N > 0 only the N latest times are kept
+    (older .vtp files are deleted), like OpenFOAM's time directories.
 
     Points are the particle centres (double) with one vertex cell each;
     point data: d, mass, speed (scalars), U, omega (vectors), phase
@@ -87,6 +89,10 @@ private:
 
         //- Write the collection (master)
         void writeCollection() const;
+
+        //- Keep the purgeWrite (controlDict, > 0) latest times: delete the
+        //- older .vtp files and their collection entries
+        void purge();
 
 public:
 

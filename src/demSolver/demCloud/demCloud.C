@@ -19,10 +19,10 @@ Foam::dem::demCloud::demCloud
     walls_(),
     search_(0),
     dt_(0),
-    givenDt_(readScalarInRangeOrDefault(dict, "timeStep", 0, 0, unbounded, true)),
+    givenDt_(readScalarInRangeOrDefault(dict, "timeStep", 0, 0, 1, true)),
     collisionTimeRatio_
     (
-        readScalarInRangeOrDefault(dict, "collisionTimeRatio", 50, 1, unbounded)
+        readScalarInRangeOrDefault(dict, "collisionTimeRatio", 50, 1, 1e4)
     ),
     skinGiven_(dict.found("skin")),
     reorderInterval_(dict.getOrDefault<label>("reorderInterval", 20)),
@@ -38,7 +38,7 @@ Foam::dem::demCloud::demCloud
 {
     if (skinGiven_)
     {
-        search_.setSkin(readScalarInRange(dict, "skin", 0, unbounded, true));
+        search_.setSkin(readScalarInRange(dict, "skin", 0, 1, true));
     }
     if (reorderInterval_ < 0)
     {

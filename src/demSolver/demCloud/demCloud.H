@@ -36,9 +36,9 @@ Usage
         Property           | Description                      | Required | Default
         contactModel       | linearSpringDashpot, hertzMindlin | yes     |
         rollingModel       | none, constantTorque              | no      | none
-        timeStep           | DEM time step [s]                 | no      | auto
-        collisionTimeRatio | min collision time / step         | no      | 50
-        skin               | Verlet skin [m]                   | no      | 0.3 d_min
+        timeStep           | DEM time step [s], (0, 1]         | no      | auto
+        collisionTimeRatio | min collision time / step, [1, 1e4] | no    | 50
+        skin               | Verlet skin [m], (0, 1]           | no      | 0.3 d_min
         reorderInterval    | list builds between reorders (0 off) | no   | 20
         phases, wallMaterials, interactions | see materialTable | yes   |
         walls              | wall dictionaries, see wall        | no     |

@@ -9,6 +9,11 @@ Description
 
 #include "dictionary.H"
 #include "error.H"
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+#include <vector>
 
 namespace Foam
 {
@@ -57,6 +62,84 @@ inline scalar readScalarInRangeOrDefault
         return deflt;
     }
     return readScalarInRange(dict, key, minVal, maxVal, openMin, openMax);
+}
+
+//- A whole number in [minVal, maxVal] (a count: 2.5 is an error, not 2),
+//  with a default when the keyword is absent
+inline label readCountInRangeOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label minVal,
+    const label maxVal
+)
+{
+    if (!dict.found(key)) return deflt;
+    const scalar v = readScalarInRange(dict, key, minVal, maxVal);
+    if (v != std::floor(v))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' = " << v << " must be a whole number"
+            << exit(FatalIOError);
+    }
+    return label(v);
+}
+
+//- Edit (Levenshtein) distance of a and b, ignoring case
+inline label editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<label> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = label(j);
+    for (size_t i = 1; i <= a.size(); ++i)
+    {
+        label diag = row[0];
+        row[0] = label(i);
+        for (size_t j = 1; j <= b.size(); ++j)
+        {
+            const label up = row[j];
+            const bool same =
+                std::tolower(static_cast<unsigned char>(a[i - 1]))
+             == std::tolower(static_cast<unsigned char>(b[j - 1]));
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+//- The entry of known nearest to key (edit distance)
+inline word nearestKeyword(const word& key, const wordList& known)
+{
+    word best;
+    label bestD = labelMax;
+    for (const word& k : known)
+    {
+        const label d = editDistance(key, k);
+        if (d < bestD) { bestD = d; best = k; }
+    }
+    return best;
+}
+
+//- FatalIOError for the first entry of dict whose keyword is not in known
+//  (nor in allowed, extra names that are not suggested): names the entry,
+//  the dictionary (file and line) and the nearest known keyword
+inline void checkKeywords
+(
+    const dictionary& dict,
+    const wordList& known,
+    const wordList& allowed = wordList()
+)
+{
+    for (const entry& e : dict)
+    {
+        const word& k = e.keyword();
+        if (known.found(k) || allowed.found(k) || k == "FoamFile") continue;
+        FatalIOErrorInFunction(dict)
+            << "Unknown entry '" << k << "' in " << dict.name()
+            << " (did you mean '" << nearestKeyword(k, known) << "'?)" << nl
+            << "    Known entries: " << known << exit(FatalIOError);
+    }
 }
 
 //- A large number used as "no upper bound"

@@ -9,15 +9,32 @@ void Foam::dem::materialTable::readMaterial
     bool isPhase
 )
 {
+    static const wordList wallKeys
+    ({
+        "kn", "kt", "ktRatio", "restitution", "friction", "rollingFriction",
+        "youngsModulus", "poissonsRatio"
+    });
+    static const wordList phaseKeys
+    ({
+        "density", "sizeDistribution", "kn", "kt", "ktRatio", "restitution",
+        "friction", "rollingFriction", "youngsModulus", "poissonsRatio"
+    });
+    checkKeywords(d, isPhase ? phaseKeys : wallKeys);
     names_.append(name);
+    // Plausible ranges (checked here so that every law sees valid entries):
+    // no solid is denser than 1e5 kg/m^3 or stiffer than 1e13 Pa; a
+    // linear spring above 1e12 N/m or below 1e-3 N/m is a typo
     density_.push_back
     (
-        isPhase ? readScalarInRange(d, "density", 0, unbounded, true) : 0
+        isPhase ? readScalarInRange(d, "density", 1e-3, 1e5) : 0
     );
-    // Checked here so that every law sees valid shared entries
     readScalarInRange(d, "restitution", 0, 1, true);
-    readScalarInRange(d, "friction", 0, unbounded);
-    readScalarInRangeOrDefault(d, "rollingFriction", 0, 0, unbounded);
+    readScalarInRange(d, "friction", 0, 10);
+    readScalarInRangeOrDefault(d, "rollingFriction", 0, 0, 10);
+    readScalarInRangeOrDefault(d, "kn", 1, 1e-3, 1e12);
+    readScalarInRangeOrDefault(d, "kt", 1, 1e-3, 1e12);
+    readScalarInRangeOrDefault(d, "ktRatio", 1, 1e-3, 10);
+    readScalarInRangeOrDefault(d, "youngsModulus", 1, 1e3, 1e13);
     dicts_.append(new dictionary(d));
 }
 

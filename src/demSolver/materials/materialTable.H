@@ -35,14 +35,15 @@ Usage
     {
         glass                        // phase name
         {
-            density         2500;    // [kg/m^3], required
-            kn              250;     // [N/m], linear law
-            kt              71.4;    // [N/m], optional (ktRatio*kn)
-            youngsModulus   5e6;     // [Pa], Hertz law
-            poissonsRatio   0.3;     // [-], Hertz law
+            density         2500;    // [kg/m^3], [1e-3, 1e5], required
+            kn              250;     // [N/m], [1e-3, 1e12], linear law
+            kt              71.4;    // [N/m], [1e-3, 1e12], optional (ktRatio*kn)
+            ktRatio         0.2857;  // [1e-3, 10], optional (2/7)
+            youngsModulus   5e6;     // [Pa], [1e3, 1e13], Hertz law
+            poissonsRatio   0.3;     // [-], (-1, 0.5), Hertz law
             restitution     0.9;     // (0, 1], required
-            friction        0.5;     // >= 0, required
-            rollingFriction 0;       // >= 0, optional (0)
+            friction        0.5;     // [0, 10], required
+            rollingFriction 0;       // [0, 10], optional (0)
             sizeDistribution { type normal; ... }   // see psdModels
         }
     }
@@ -55,6 +56,8 @@ Usage
         glass-steel { restitution 0.8; friction 0.3; }
     }
     \endverbatim
+    Any other entry in a phase or wall material is an error naming the
+    nearest known keyword (a misspelt ktRatio is not silently ignored).
     Pair overrides accept kn, kt, restitution, friction, rollingFriction,
     effectiveYoungsModulus, effectiveShearModulus. An override of kn
     without kt scales the pair's kt by the same factor.

@@ -174,7 +174,7 @@ Foam::scalarList Foam::psdModels::fromFile::readDiameters
         if
         (
             col >= label(fields.size())
-         || !readScalar(fields[col], di)
+         || !readNumber(fields[col], di)
          || !(di > 0)
         )
         {
@@ -222,7 +222,18 @@ Foam::scalarList Foam::psdModels::fromFile::readHdf5Diameters
 {
     fileName file(dict.get<fileName>("file"));
     file.expand();
-    const word dsName(dict.getOrDefault<word>("dataset", "/particles/d"));
+    // A path: a quoted string ("/particles/d" is not a valid word)
+    const std::string dsName
+    (
+        dict.getOrDefault<string>("dataset", "/particles/d")
+    );
+    if (dsName.empty() || dsName[0] != '/')
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'dataset' = \"" << dsName.c_str() << "\" must be an "
+            << "absolute HDF5 path such as \"/particles/d\"" << nl
+            << exit(FatalIOError);
+    }
     const bool byPhase = dict.found("phase");
     const word phaseName(byPhase ? dict.get<word>("phase") : word::null);
     auto fail = [&](const std::string& what)

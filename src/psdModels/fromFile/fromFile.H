@@ -52,7 +52,7 @@ Usage
         header    | First line holds the column names            | no  | true for a column name, else false
         separator | Field separator                              | no       | ","
         basis     | number or mass                               | no       | number
-        dataset   | HDF5: dataset of the diameters               | no       | /particles/d
+        dataset   | HDF5: dataset of the diameters, quoted path   | no       | "/particles/d"
         phase     | HDF5: take only this phase (by name)         | no       | all
     \endtable
 
@@ -63,6 +63,14 @@ Usage
         type        fromFile;
         file        "<constant>/psd/particles.csv";
         column      diameter;
+    }
+    \endverbatim
+    From a checkpoint, the fines only:
+    \verbatim
+    sizeDistribution
+    {
+        type fromFile; file "../bed/checkpoints/demState_0.5.h5";
+        dataset "/particles/d"; phase fines;
     }
     \endverbatim
 

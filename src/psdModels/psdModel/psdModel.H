@@ -189,6 +189,11 @@ protected:
         //  does not exist
         static fileName dataFile(const dictionary& dict);
 
+        //- Convert a field of a data file read as text: true if all of it
+        //  is one finite number of magnitude below 1e300 (not nan, inf or
+        //  an overflowing 1e400)
+        static bool readNumber(const std::string& text, scalar& value);
+
         //- Non-empty lines of a data file that do not start with '#'
         static List<dataLine> readDataLines
         (

@@ -9,6 +9,9 @@ License
     This file is part of dpmFoam, built on OpenFOAM (GPL v3 or later).
 \*---------------------------------------------------------------------------*/
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include "psdModel.H"
 #include "IFstream.H"
 #include "OSspecific.H"
@@ -29,6 +32,25 @@ Foam::fileName Foam::psdModel::dataFile(const dictionary& dict)
     }
 
     return file;
+}
+
+
+bool Foam::psdModel::readNumber(const std::string& text, scalar& value)
+{
+    const auto first = text.find_first_not_of(" \t\r");
+    if (first == std::string::npos) return false;
+    const char* begin = text.c_str() + first;
+    char* end = nullptr;
+    errno = 0;
+    const double v = std::strtod(begin, &end);
+    if (end == begin || errno == ERANGE) return false;
+    while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
+    if (*end != '\0' || !std::isfinite(v) || std::abs(v) >= 1e300)
+    {
+        return false;
+    }
+    value = v;
+    return true;
 }
 
 

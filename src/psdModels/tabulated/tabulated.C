@@ -61,7 +61,7 @@ Foam::autoPtr<Foam::psdTable> Foam::psdModels::tabulated::readTable
         if
         (
             vStr.empty() || !extra.empty()
-         || !readScalar(dStr, d[i]) || !readScalar(vStr, v[i])
+         || !readNumber(dStr, d[i]) || !readNumber(vStr, v[i])
         )
         {
             FatalIOErrorInFunction(dict)

@@ -13,6 +13,11 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <set>
+#include <algorithm>
+#include <cstdio>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace Foam;
 
@@ -379,6 +384,184 @@ TEST(checkpoint, corruptFileDetectedAndFallback)
     const fileName tmp = demCheckpoint::fileFor(dir, "0.3") + ".tmp123";
     cp(trunc, tmp);
     EXPECT_EQ(demCheckpoint::latestValid(dir), good);
+}
+
+
+TEST(checkpoint, retentionKeepsLatestComplete)
+{
+    const fileName dir = tempDir();
+    run A = makeRun(caseDict());
+    const dictionary dict(dictFrom(caseDict()));
+    std::set<std::string> complete;
+    std::vector<fileName> written;
+    for (label k = 1; k <= 5; ++k)
+    {
+        for (label s = 0; s < 20; ++s) A.cloud->step();
+        const fileName f = demCheckpoint::fileFor(dir, Foam::name(0.1*k));
+        demCheckpoint::write(f, *A.cloud, A.ledger.get(), dict);
+        complete.insert(f);
+        written.push_back(f);
+    }
+    // A checkpoint after the current time (an earlier, longer run)
+    const fileName future = demCheckpoint::fileFor(dir, "0.9");
+    cp(written[4], future);
+    // The latest (0.5) is corrupt: it does not count as complete
+    const fileName truncated = written[4];
+    {
+        std::ifstream in(future, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        std::ofstream out(truncated, std::ios::binary);
+        out.write(bytes.data(), bytes.size()/2);
+    }
+    complete.erase(truncated);
+
+    // keep 2 at t = 0.5, restarted from 0.1: 0.4 and 0.3 are the two
+    // latest complete ones; 0.2 goes, 0.1 is protected, 0.9 is untouched
+    // and the corrupt 0.5 is newer than the kept ones, so it stays
+    const std::vector<fileName> deleted =
+        demCheckpoint::purge(dir, 2, 0.5, written[0], complete);
+    ASSERT_EQ(deleted.size(), 1u);
+    EXPECT_EQ(deleted[0], written[1]);
+    EXPECT_TRUE(isFile(written[0]));
+    EXPECT_FALSE(isFile(written[1]));
+    EXPECT_TRUE(isFile(written[2]));
+    EXPECT_TRUE(isFile(written[3]));
+    EXPECT_TRUE(isFile(truncated));
+    EXPECT_TRUE(isFile(future));
+
+    // keep 1: only 0.4 (and the protected 0.1, the newer 0.5 and 0.9)
+    const std::vector<fileName> d2 =
+        demCheckpoint::purge(dir, 1, 0.5, written[0], complete);
+    ASSERT_EQ(d2.size(), 1u);
+    EXPECT_EQ(d2[0], written[2]);
+    EXPECT_TRUE(isFile(written[3]));
+    // keep 0: keep all
+    EXPECT_TRUE(demCheckpoint::purge(dir, 0, 0.5, fileName(), complete).empty());
+    // Files not known complete are verified: a fresh set gives the same
+    std::set<std::string> none;
+    EXPECT_TRUE(demCheckpoint::purge(dir, 1, 0.5, written[0], none).empty());
+    EXPECT_EQ(none.count(written[3]), 1u);
+}
+
+
+TEST(checkpoint, staleTemporaryRemovedAndDirectoryChecked)
+{
+    const fileName dir = tempDir();
+    run A = makeRun(caseDict());
+    const fileName f = demCheckpoint::fileFor(dir, "0.1");
+    demCheckpoint::write(f, *A.cloud, A.ledger.get(), dictFrom(caseDict()));
+    // Left by a writer that was killed (no such process: pid above the
+    // kernel's pid_max) and by a running one (this process)
+    const fileName dead = f + ".tmp99999999";
+    const fileName alive = f + ".tmp" + Foam::name(label(::getpid()));
+    cp(f, dead);
+    cp(f, alive);
+    const std::vector<fileName> removed = demCheckpoint::removeStaleTmp(dir);
+    ASSERT_EQ(removed.size(), 1u);
+    EXPECT_EQ(removed[0], dead);
+    EXPECT_FALSE(isFile(dead));
+    EXPECT_TRUE(isFile(alive));
+    EXPECT_TRUE(isFile(f));
+
+    // A checkpoints path that is a file: the error says so
+    const fileName notDir = dir/"checkpoints";
+    {
+        std::ofstream out(notDir);
+        out << "x\n";
+    }
+    const std::string msg = errorOf([&]{ demCheckpoint::checkDirectory(notDir); });
+    EXPECT_NE(msg.find("is not a directory"), std::string::npos) << msg;
+    const std::string msg2 = errorOf
+    (
+        [&]
+        {
+            demCheckpoint::write
+            (
+                demCheckpoint::fileFor(notDir, "0.2"), *A.cloud,
+                A.ledger.get(), dictFrom(caseDict())
+            );
+        }
+    );
+    EXPECT_NE(msg2.find("is not a directory"), std::string::npos) << msg2;
+}
+
+
+//- Run a command; its exit status and output (stdout and stderr)
+int runCommand(const std::string& cmd, std::string& out)
+{
+    out.clear();
+    FILE* pipe = ::popen((cmd + " 2>&1").c_str(), "r");
+    if (!pipe) return -1;
+    char buf[512];
+    while (std::fgets(buf, sizeof(buf), pipe)) out += buf;
+    const int rc = ::pclose(pipe);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+
+TEST(checkpoint, pythonReaderVerifiesByDefaultOneLineErrors)
+{
+    const char* py = std::getenv("DPMFOAM_PYTHON");
+    const char* root = std::getenv("DPMFOAM_DIR");
+    const std::string reader =
+        std::string(py ? py : "/usr/bin/python3") + " "
+      + (root ? root : ".") + "/tools/python/demCheckpoint.py ";
+    const fileName dir = tempDir();
+    run A = makeRun(caseDict());
+    for (label s = 0; s < 50; ++s) A.cloud->step();
+    const fileName good = demCheckpoint::fileFor(dir, "0.1");
+    demCheckpoint::write(good, *A.cloud, A.ledger.get(), dictFrom(caseDict()));
+    std::string out;
+    ASSERT_EQ(runCommand(reader + good, out), 0) << out;
+    EXPECT_NE(out.find("particles"), std::string::npos) << out;
+
+    // Corrupt /particles/x: detected without any option, one line
+    const fileName bad = dir/"bad.h5";
+    cp(good, bad);
+    haddr_t offset = 0;
+    {
+        hid_t f = H5Fopen(bad.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+        hid_t ds = H5Dopen2(f, "/particles/x", H5P_DEFAULT);
+        offset = H5Dget_offset(ds);
+        H5Dclose(ds);
+        H5Fclose(f);
+    }
+    {
+        std::fstream io(bad, std::ios::binary | std::ios::in | std::ios::out);
+        io.seekp(offset + 16);
+        io.write("\x13\x37\x42\x7f", 4);
+    }
+    const auto oneLine = [](const std::string& s)
+    {
+        return std::count(s.begin(), s.end(), '\n') == 1
+            && s.find("Traceback") == std::string::npos;
+    };
+    EXPECT_EQ(runCommand(reader + bad, out), 1) << out;
+    EXPECT_TRUE(oneLine(out)) << out;
+    EXPECT_NE(out.find("/particles/x"), std::string::npos) << out;
+    EXPECT_NE(out.find("corrupt"), std::string::npos) << out;
+    // --no-verify skips the checksums
+    EXPECT_EQ(runCommand(reader + bad + " --no-verify", out), 0) << out;
+
+    // Truncated, not HDF5, missing: one line each, naming the file
+    const fileName trunc = dir/"trunc.h5";
+    {
+        std::ifstream in(good, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        std::ofstream o(trunc, std::ios::binary);
+        o.write(bytes.data(), bytes.size()/2);
+    }
+    const fileName junk = dir/"junk.h5";
+    {
+        std::ofstream o(junk);
+        o << "not a checkpoint\n";
+    }
+    for (const fileName& f : {trunc, junk, fileName(dir/"missing.h5")})
+    {
+        EXPECT_EQ(runCommand(reader + f, out), 1) << out;
+        EXPECT_TRUE(oneLine(out)) << out;
+        EXPECT_NE(out.find(f.name()), std::string::npos) << out;
+    }
 }
 
 

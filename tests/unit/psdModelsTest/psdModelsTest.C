@@ -914,6 +914,50 @@ TEST(psdModelBadInput, fromFile)
 }
 
 
+TEST(psdModelBadInput, nonFiniteNumbersNameFileAndLine)
+{
+    // Read as text and range checked: nan, inf, an overflowing 1e400 and
+    // a denormal-free but huge 1e300 are errors naming the file and line
+    for (const char* bad : {"nan", "inf", "1e400", "-1e400", "1e300", "2e-3x"})
+    {
+        const std::string b(bad);
+        const fileName t = testDir().write
+        (
+            "tab_" + b + ".dat", "1e-3 0\n" + b + " 0.5\n3e-3 1\n"
+        );
+        expectFatal
+        (
+            "type tabulated; tableType cdf; file \"" + t + "\";", "line 2"
+        );
+        const fileName v = testDir().write
+        (
+            "val_" + b + ".dat", "1e-3 0\n2e-3 " + b + "\n3e-3 1\n"
+        );
+        expectFatal
+        (
+            "type tabulated; tableType cdf; file \"" + v + "\";", "line 2"
+        );
+        const fileName c = testDir().write
+        (
+            "csv_" + b + ".csv", "d\n1e-3\n" + b + "\n"
+        );
+        expectFatal("type fromFile; file \"" + c + "\"; column d;", "line 3");
+        expectFatal("type fromFile; file \"" + c + "\"; column d;", c);
+    }
+}
+
+
+TEST(psdModelBadInput, hdf5DatasetIsAQuotedPath)
+{
+    // dataset is a path: not a word; a relative one is refused by name
+    expectFatal
+    (
+        "type fromFile; file \"/nonexistent/c.h5\"; dataset \"particles/d\";",
+        "dataset"
+    );
+}
+
+
 TEST(psdModelBadInput, selection)
 {
     expectFatal("type gaussian; diameter 1e-3;", "gaussian");

@@ -3,6 +3,7 @@
 #include "injectionModel.H"
 #include "outletModel.H"
 #include "monitorModel.H"
+#include "domainGuard.H"
 
 namespace
 {
@@ -54,15 +55,26 @@ Foam::dem::insertionManager::addFunctions
             );
         }
     }
+    std::vector<const outletModel*> outlets;
     if (const dictionary* g = group(demDict, "outlets"))
     {
         for (const entry& e : *g)
         {
-            cloud.addFunction
-            (
-                outletModel::New(e.keyword(), e.dict(), surfaceDir, ledger).ptr()
-            );
+            outletModel* o =
+                outletModel::New(e.keyword(), e.dict(), surfaceDir, ledger).ptr();
+            outlets.push_back(o);
+            cloud.addFunction(o);
         }
+    }
+    if (demDict.found("domain"))
+    {
+        cloud.addFunction
+        (
+            new domainGuard
+            (
+                demDict.subDict("domain"), cloud.particles(), ledger, outlets
+            )
+        );
     }
     if (const dictionary* g = group(demDict, "monitors"))
     {

@@ -5,9 +5,9 @@ Class
 Description
     Reads the injection models, outlets and monitors from demProperties
     and adds them to a demCloud (addFunction) in this order: injection,
-    outlets, monitors (each group in dictionary order). All of them share
-    one massLedger, which is returned; the particles already in the cloud
-    are booked as inserted.
+    outlets, the domainGuard (if there is a domain box), monitors (each
+    group in dictionary order). All of them share one massLedger, which is
+    returned; the particles already in the cloud are booked as inserted.
 
     STL files (triSurface regions) are read from <caseDir>/constant/
     triSurface; monitor \c name writes into
@@ -19,6 +19,7 @@ Usage
         injection | injectionModel dictionaries         | no       |
         outlets   | outletModel dictionaries            | no       |
         monitors  | monitorModel dictionaries           | no       |
+        domain    | domain box, see domainGuard         | no       |
     \endtable
     Example (in constant/demProperties):
     \verbatim

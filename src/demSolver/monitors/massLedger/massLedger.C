@@ -15,7 +15,9 @@ Foam::dem::massLedger::massLedger(const label nPhases)
     nInserted_(nPhases, 0),
     nRemoved_(nPhases, 0),
     mInserted_(nPhases, 0),
-    mRemoved_(nPhases, 0)
+    mRemoved_(nPhases, 0),
+    nLost_(nPhases, 0),
+    mLost_(nPhases, 0)
 {}
 
 
@@ -61,6 +63,45 @@ void Foam::dem::massLedger::removed
     ++nRemoved_[ph];
     mRemoved_[ph] += toExact(p.m()[i]);
     events_.push_back({time, p.id()[i], ph, p.d()[i], p.m()[i]});
+}
+
+
+void Foam::dem::massLedger::lost(const particleStore& p, const label i)
+{
+    const label ph = p.phase()[i];
+    ++nLost_[ph];
+    mLost_[ph] += toExact(p.m()[i]);
+}
+
+
+void Foam::dem::massLedger::setLost
+(
+    const std::vector<label>& nLost,
+    const std::vector<exactMass>& mLost
+)
+{
+    if (label(nLost.size()) != nPhases_ || label(mLost.size()) != nPhases_)
+    {
+        FatalErrorInFunction
+            << "Lost-particle state for " << nLost.size() << " phases, the "
+            << "ledger has " << nPhases_ << abort(FatalError);
+    }
+    nLost_ = nLost;
+    mLost_ = mLost;
+}
+
+
+Foam::label Foam::dem::massLedger::nLostTotal() const
+{
+    label n = 0;
+    for (const label k : nLost_) n += k;
+    return n;
+}
+
+
+Foam::scalar Foam::dem::massLedger::massLost(const label ph) const
+{
+    return toScalar(mLost_[ph]);
 }
 
 
@@ -110,8 +151,14 @@ bool Foam::dem::massLedger::balanced(const particleStore& p) const
 {
     for (label ph = 0; ph < nPhases_; ++ph)
     {
-        if (nInserted_[ph] != nInDomain(p, ph) + nRemoved_[ph]) return false;
-        if (mInserted_[ph] != exactInDomain(p, ph) + mRemoved_[ph]) return false;
+        if (nInserted_[ph] != nInDomain(p, ph) + nRemoved_[ph] + nLost_[ph])
+        {
+            return false;
+        }
+        if (mInserted_[ph] != exactInDomain(p, ph) + mRemoved_[ph] + mLost_[ph])
+        {
+            return false;
+        }
     }
     return true;
 }

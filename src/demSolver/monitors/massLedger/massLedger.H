@@ -7,7 +7,7 @@ Description
     by the injection models, outlets and monitors of a cloud:
 
     \f[
-        M_{inserted,p} = M_{domain,p} + M_{removed,p}
+        M_{inserted,p} = M_{domain,p} + M_{removed,p} + M_{lost,p}
     \f]
 
     holds exactly at every step. Counts are integers; masses are summed
@@ -17,9 +17,12 @@ Description
     masses below \f$ 2^{-48} \f$ kg (3.6e-15 kg, a 15 micron glass bead)
     lose their lowest bits, identically in every sum.
 
-    Every removal is recorded in discharge order as an event (time [s],
-    global id, phase, diameter [m], mass [kg]), which the discharge monitor
-    reads.
+    Every removal by an outlet (a discharge) is recorded in discharge
+    order as an event (time [s], global id, phase, diameter [m], mass
+    [kg]), which the discharge monitor reads. A particle that left the
+    domain away from any outlet (domainGuard) is booked as lost: counted
+    and weighed separately, not an event, so it is in no discharge or
+    segregation record.
 
     Particles present when the ledger is set up (addExisting) count as
     inserted. Only owned particles are counted (serial runs).
@@ -62,6 +65,8 @@ private:
     std::vector<label> nRemoved_;
     std::vector<exactMass> mInserted_;
     std::vector<exactMass> mRemoved_;
+    std::vector<label> nLost_;
+    std::vector<exactMass> mLost_;
 
     //- Removals in discharge order
     std::vector<event> events_;
@@ -90,6 +95,16 @@ public:
         //- Record the removal of particle i (call before removing it)
         void removed(const scalar time, const particleStore& p, const label i);
 
+        //- Record particle i as lost (call before removing it)
+        void lost(const particleStore& p, const label i);
+
+        //- Replace the lost counts and masses (restart from a checkpoint)
+        void setLost
+        (
+            const std::vector<label>& nLost,
+            const std::vector<exactMass>& mLost
+        );
+
         //- Replace the whole state (restart from a checkpoint)
         void setState
         (
@@ -107,7 +122,12 @@ public:
         label nRemoved(const label ph) const { return nRemoved_[ph]; }
         exactMass exactInserted(const label ph) const { return mInserted_[ph]; }
         exactMass exactRemoved(const label ph) const { return mRemoved_[ph]; }
+        label nLost(const label ph) const { return nLost_[ph]; }
+        exactMass exactLost(const label ph) const { return mLost_[ph]; }
+        //- Lost particles of all phases
+        label nLostTotal() const;
         scalar massInserted(const label ph) const;
+        scalar massLost(const label ph) const;
         scalar massRemoved(const label ph) const;
         const std::vector<event>& events() const { return events_; }
 
@@ -115,7 +135,7 @@ public:
         static label nInDomain(const particleStore& p, const label ph);
         static exactMass exactInDomain(const particleStore& p, const label ph);
 
-        //- True if inserted = in domain + removed (counts and masses)
+        //- True if inserted = in domain + removed + lost (counts, masses)
         //  exactly for every phase
         bool balanced(const particleStore& p) const;
 };

@@ -1,4 +1,5 @@
 #include "triSurfaceWall.H"
+#include "stlCheck.H"
 #include "triangleClosestPoint.H"
 #include "triSurface.H"
 #include "OSspecific.H"
@@ -119,6 +120,7 @@ Foam::dem::triSurfaceWall::triSurfaceWall
             << "Wall " << name << ": surface file " << file << " not found"
             << exit(FatalIOError);
     }
+    checkStlFile(file, dict, "Wall " + name);
     const triSurface surf(file);
     if (surf.empty())
     {

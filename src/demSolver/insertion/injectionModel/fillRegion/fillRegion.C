@@ -57,7 +57,7 @@ Foam::dem::fillRegion::stage Foam::dem::fillRegion::readStage
         }
         else if (t.kind == "number")
         {
-            t.value = readScalarInRange(td, "number", 1, unbounded);
+            t.value = readCountInRangeOrDefault(td, "number", 1, 1, labelMax);
         }
         else
         {
@@ -87,7 +87,7 @@ Foam::dem::fillRegion::fillRegion
     injectionModel(name, dict, ledger),
     startTime_(readScalarInRangeOrDefault(dict, "startTime", 0, -unbounded, unbounded)),
     startGiven_(dict.found("startTime")),
-    maxFailures_(label(readScalarInRangeOrDefault(dict, "maxFailures", 1000, 1, 1e9))),
+    maxFailures_(readCountInRangeOrDefault(dict, "maxFailures", 1000, 1, labelMax)),
     done_(false)
 {
     if (dict.found("stages"))
@@ -147,6 +147,15 @@ void Foam::dem::fillRegion::fill(demCloud& cloud, const stage& s)
     for (const target& t : s.targets)
     {
         const std::vector<scalar> ds(sample(cloud, t, reg));
+        if (ds.empty())
+        {
+            FatalIOErrorInFunction(s.dict)
+                << "Injection " << name() << ": the target " << t.kind
+                << " " << t.value << " of phase "
+                << cloud.materials().name(t.phase) << " is less than half a "
+                << "particle in the region (volume " << reg.volume()
+                << " m^3): nothing would be placed" << exit(FatalIOError);
+        }
         reportSizes(cloud.materials().name(t.phase), *t.psd, ds);
         for (const scalar d : ds) all.push_back({d, t.phase});
     }

@@ -30,7 +30,7 @@ Foam::dem::massInflow::massInflow
     endTime_(unbounded),
     thickness_(0),
     interval_(0),
-    maxAttempts_(label(readScalarInRangeOrDefault(dict, "maxAttempts", 1000, 1, 1e9))),
+    maxAttempts_(readCountInRangeOrDefault(dict, "maxAttempts", 1000, 1, labelMax)),
     batch_(0)
 {
     endTime_ = readScalarInRangeOrDefault
@@ -58,6 +58,14 @@ Foam::dem::massInflow::massInflow
             FatalIOErrorInFunction(sd)
                 << "Entry 'U' " << s.U << " must cross the patch (U.n != 0, "
                 << "normal " << n << ")" << exit(FatalIOError);
+        }
+        if ((s.U & n) < 0)
+        {
+            FatalIOErrorInFunction(sd)
+                << "Entry 'U' " << s.U << " points away from the domain: the "
+                << "patch normal " << n << " is the flow direction (into the "
+                << "domain), U.n = " << (s.U & n) << " must be > 0"
+                << exit(FatalIOError);
         }
         if (sd.found("alpha") == sd.found("massFlowRate"))
         {
@@ -99,6 +107,47 @@ Foam::dem::massInflow::massInflow
     (
         dict, "insertionInterval", thickness_/unMax, 0, unbounded, true
     );
+    checkSlab(cloud, dict, 0.5*dMax, unMax*interval_);
+}
+
+
+void Foam::dem::massInflow::checkSlab
+(
+    const demCloud& cloud,
+    const dictionary& dict,
+    const scalar rMax,
+    const scalar depthMax
+) const
+{
+    // Probe points of the slab (fixed seed: the check is deterministic)
+    std::mt19937_64 probe(0x51AB);
+    const vector up(-patch_->normal());
+    DynamicList<label> prims;
+    DynamicList<wallContactPoint> touching;
+    for (label k = 0; k < 4000; ++k)
+    {
+        const point x =
+            patch_->randomPoint(probe) + (depthMax*region::uniform01(probe))*up;
+        for (const wall& w : cloud.walls())
+        {
+            if (w.activeUntil() <= startTime_) continue;
+            prims.clear();
+            touching.clear();
+            w.findCandidates(x, rMax, prims);
+            w.contacts(x, rMax, prims.cdata(), prims.size(), touching);
+            if (!touching.empty())
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Injection " << name() << ": its slab (the patch "
+                    << "moved upstream by up to " << depthMax << " m, plus "
+                    << "the largest radius " << rMax << " m) crosses wall "
+                    << w.name() << " near " << x << nl
+                    << "    Move the patch clear of the wall, or make the "
+                    << "slab thinner (thickness, insertionInterval)"
+                    << exit(FatalIOError);
+            }
+        }
+    }
 }
 
 

@@ -27,7 +27,10 @@ Description
     A batch places its particles with centres at random points of the
     patch moved upstream by a uniform depth in
     \f$ [0, |U_p\cdot n|\,\Delta t_{ins}] \f$: the slab the inflow empties
-    during the interval. Upstream is \f$ -\mathrm{sign}(U_p\cdot n)\, n \f$.
+    during the interval. The slab (plus the largest particle radius) must
+    be clear of every wall active at or after startTime: a wall crossing
+    it stops the run at construction (4000 probe spheres, fixed seed).
+    Upstream is \f$ -\mathrm{sign}(U_p\cdot n)\, n \f$.
     Candidates overlapping existing or new particles (placementGrid) are
     rejected; after maxAttempts rejections the particle waits for the
     next batch (still owed). The default insertionInterval is the time the
@@ -50,7 +53,7 @@ Usage
     Per phase:
     \table
         Property     | Description                         | Required | Default
-        U            | inflow velocity [m/s], U.n != 0     | yes      |
+        U            | inflow velocity [m/s], U.n > 0 (n: the patch normal, into the domain) | yes |
         alpha        | solids volume fraction, (0, 1)      | alpha or massFlowRate |
         massFlowRate | mass flow rate [kg/s], > 0          | alpha or massFlowRate |
         totalMass    | mass after which the phase stops [kg], > 0 | no | unbounded
@@ -117,6 +120,16 @@ class massInflow
 
     //- Insert batch k
     void insertBatch(demCloud& cloud);
+
+    //- FatalIOError if a wall active at or after startTime crosses the
+    //- slab (probe spheres of radius rMax at random slab points)
+    void checkSlab
+    (
+        const demCloud& cloud,
+        const dictionary& dict,
+        const scalar rMax,
+        const scalar depthMax
+    ) const;
 
 public:
 

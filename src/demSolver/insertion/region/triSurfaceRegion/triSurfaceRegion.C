@@ -1,4 +1,5 @@
 #include "triSurfaceRegion.H"
+#include "stlCheck.H"
 #include "OSspecific.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -32,6 +33,7 @@ Foam::dem::triSurfaceRegion::triSurfaceRegion
             << "Entry 'file': region surface file " << file << " not found"
             << exit(FatalIOError);
     }
+    checkStlFile(file, dict, "Region");
     surf_.reset(new triSurface(file));
     const triSurface& s = surf_();
     if (s.empty())

@@ -25,7 +25,7 @@ Foam::dem::dischargeMonitor::dischargeMonitor
 :
     monitorModel(name, outputDir, ledger),
     fines_(-1),
-    nSamples_(label(readScalarInRangeOrDefault(dict, "nSamples", 20, 1, 1e9))),
+    nSamples_(readCountInRangeOrDefault(dict, "nSamples", 20, 1, labelMax)),
     startTime_
     (
         readScalarInRangeOrDefault(dict, "startTime", -unbounded, -unbounded, unbounded)

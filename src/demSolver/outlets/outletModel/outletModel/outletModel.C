@@ -23,7 +23,7 @@ Foam::dem::outletModel::outletModel
     ledger_(ledger),
     checkInterval_
     (
-        label(readScalarInRangeOrDefault(dict, "checkInterval", 1, 1, 1e9))
+        readCountInRangeOrDefault(dict, "checkInterval", 1, 1, labelMax)
     ),
     openTime_
     (

@@ -106,6 +106,14 @@ public:
         //- True if a particle at centre x is to be removed
         virtual bool removes(const point& x) const = 0;
 
+        //- True if the outlet removes, at its next check at or after t, a
+        //- particle at x (it is not closed for good): such a particle is
+        //- the outlet's, not lost (domainGuard)
+        bool claims(const point& x, const scalar t) const
+        {
+            return t <= closeTime_ && removes(x);
+        }
+
         //- Remove the particles now (regardless of checkInterval)
         void removeNow(demCloud& cloud);
 
