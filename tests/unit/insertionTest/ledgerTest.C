@@ -186,3 +186,57 @@ TEST(badInput, unknownPhaseMissingStlUnknownType)
         Foam::error
     );
 }
+
+
+TEST(badInput, misspeltModelKeywordsNameNearest)
+{
+    const auto msgOf = [](const std::string& c)
+    {
+        try
+        {
+            const dictionary dict(demTest::dictFrom(materials(c)));
+            dem::demCloud cloud(dict, Zero);
+            dem::insertionManager::addFunctions(cloud, dict, tempDir(), tempDir());
+        }
+        catch (const Foam::error& e)
+        {
+            return std::string(e.message());
+        }
+        return std::string();
+    };
+    const struct { const char* text; const char* nearest; } cases[] =
+    {
+        {
+            "outlets { o { type plane; point (0 0 0); normal (0 0 -1);"
+            " checkIntreval 5; } }", "checkInterval"
+        },
+        {
+            "monitors { m { type discharge; fines fines; nSample 4; } }",
+            "nSamples"
+        },
+        {
+            "injection { f { type massInflow;"
+            " patch { type disc; centre (0 0 0.1); normal (0 0 -1); radius 0.01; }"
+            " phases { fines { U (0 0 -1); alpha 0.1; totalmass 1; } } } }",
+            "totalMass"
+        },
+        {
+            "injection { b { type fillRegion; maxFailure 10;"
+            " region { type box; min (0 0 0); max (1 1 1); }"
+            " phases { fines { number 3; } } } }", "maxFailures"
+        },
+        {
+            "walls { w { type plane; point (0 0 0); normal (0 0 1);"
+            " material steel; activeUnitl 1; } }", "activeUntil"
+        }
+    };
+    for (const auto& c : cases)
+    {
+        const std::string msg = msgOf(c.text);
+        EXPECT_NE
+        (
+            msg.find("did you mean '" + std::string(c.nearest) + "'"),
+            std::string::npos
+        ) << c.text << ": " << msg;
+    }
+}

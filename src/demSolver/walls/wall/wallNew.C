@@ -1,4 +1,5 @@
 #include "wall.H"
+#include "demDictRead.H"
 
 Foam::autoPtr<Foam::dem::wall> Foam::dem::wall::New
 (
@@ -17,5 +18,9 @@ Foam::autoPtr<Foam::dem::wall> Foam::dem::wall::New
             << "Valid types: " << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
     }
+    wordList known({"type", "material", "velocity", "activeFrom", "activeUntil"});
+    if (wallType == "plane") known.append(wordList({"point", "normal"}));
+    if (wallType == "triSurface") known.append(wordList({"file", "binSize"}));
+    checkKeywords(dict, known);
     return autoPtr<wall>(cstrIter()(name, dict, surfaceDir, materials));
 }

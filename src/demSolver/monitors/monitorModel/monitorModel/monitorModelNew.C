@@ -1,4 +1,5 @@
 #include "monitorModel.H"
+#include "demDictRead.H"
 
 Foam::autoPtr<Foam::dem::monitorModel> Foam::dem::monitorModel::New
 (
@@ -18,6 +19,14 @@ Foam::autoPtr<Foam::dem::monitorModel> Foam::dem::monitorModel::New
             << nl << "Valid types: "
             << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
+    }
+    if (modelType == "discharge")
+    {
+        checkKeywords
+        (
+            dict,
+            wordList({"type", "fines", "nSamples", "startTime", "writeInterval"})
+        );
     }
     return cstrIter()(name, dict, cloud, outputDir, ledger);
 }

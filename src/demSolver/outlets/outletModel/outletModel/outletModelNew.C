@@ -1,4 +1,5 @@
 #include "outletModel.H"
+#include "demDictRead.H"
 
 Foam::autoPtr<Foam::dem::outletModel> Foam::dem::outletModel::New
 (
@@ -18,5 +19,9 @@ Foam::autoPtr<Foam::dem::outletModel> Foam::dem::outletModel::New
             << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
     }
+    wordList known({"type", "checkInterval", "openTime", "closeTime"});
+    if (modelType == "plane") known.append(wordList({"point", "normal"}));
+    if (modelType == "outsideRegion") known.append(word("region"));
+    checkKeywords(dict, known);
     return cstrIter()(name, dict, surfaceDir, ledger);
 }
