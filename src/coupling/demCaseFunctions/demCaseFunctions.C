@@ -62,7 +62,7 @@ void checkDemProperties(const Foam::dictionary& d)
         "contactModel", "rollingModel", "timeStep", "collisionTimeRatio",
         "skin", "reorderInterval", "phases", "wallMaterials", "interactions",
         "walls", "injection", "outlets", "monitors", "domain", "output",
-        "checkpoint", "initialPacking", "gasCoupling"
+        "checkpoint", "initialPacking", "gasCoupling", "particleForces"
     });
     for (const char* model : {"contactModel", "rollingModel", "gasCoupling"})
     {
@@ -221,7 +221,6 @@ Foam::demCaseFunctions::demCaseFunctions
     outputDict_(demDict.subOrEmptyDict("output")),
     cloudName_(outputDict_.getOrDefault<word>("cloudName", "demCloud")),
     locator_(mesh),
-    cells_(),
     lagWriter_(locator_, cloudName_),
     vtkWriter_(),
     demDict_(demDict),
@@ -292,7 +291,7 @@ Foam::demCaseFunctions::demCaseFunctions
     {
         // Exact restart: particles first (the ledger books them), then the
         // functions, then the engine, function and ledger states
-        const demCheckpoint::data d = demCheckpoint::read(restartCheckpoint);
+        const demCheckpoint::data d = demCheckpoint::read(restartCheckpoint, &cloud_.particles());
         if
         (
             d.demPropertiesHash
@@ -423,18 +422,15 @@ void Foam::demCaseFunctions::removeLost()
 {
     dem::domainGuard* guard = dem::domainGuard::find(cloud_);
     if (!guard) return;
-    const dem::particleStore& p = cloud_.particles();
-    if (cells_.size() != p.nOwned())
-    {
-        cells_.setSize(p.nOwned(), -1);
-    }
-    if (locator_.locate(p, cells_) == 0) return;
+    dem::particleStore& p = cloud_.particles();
+    if (locator_.locate(p) == 0) return;
+    // The cell field follows the particles; outside(i) is evaluated before
+    // any particle at index <= i moves
+    const label* cells = particleLocator::cellField(p).data();
     guard->removeLost
     (
-        cloud_, [this](label i) { return cells_[i] < 0; }, "the mesh"
+        cloud_, [cells](label i) { return cells[i] < 0; }, "the mesh"
     );
-    // Removal moved particles: their seeds are stale (only costs a search)
-    cells_.setSize(p.nOwned());
 }
 
 
@@ -521,9 +517,12 @@ bool Foam::demCaseFunctions::readRestart()
         return false;
     }
     const cloudReader reader(mesh_, cloudName_);
-    reader.addTo(cloud_.particles(), cloud_.materials());
+    dem::particleStore& p = cloud_.particles();
+    const label n0 = p.nOwned();
+    reader.addTo(p, cloud_.materials());
     cloud_.invalidateLists();
-    cells_ = reader.cells();
+    label* cells = particleLocator::cellField(p).data();
+    forAll(reader.cells(), i) cells[n0 + i] = reader.cells()[i];
     Info<< "Read " << reader.size() << " particles of cloud " << cloudName_
         << " at time " << mesh_.time().timeName() << nl << endl;
     WarningInFunction
@@ -562,14 +561,13 @@ void Foam::demCaseFunctions::report(Ostream& os) const
 void Foam::demCaseFunctions::write()
 {
     clockTime clock;
-    const dem::particleStore& p = cloud_.particles();
-    if (cells_.size() != p.nOwned())
-    {
-        cells_.setSize(p.nOwned(), -1);
-    }
-    const label nOutside = locator_.locate(p, cells_);
+    dem::particleStore& p = cloud_.particles();
+    const label nOutside = locator_.locate(p);
     const scalar tLocate = clock.timeIncrement();
-    lagWriter_.write(p, cells_);
+    lagWriter_.write
+    (
+        p, labelUList(particleLocator::cellField(p).data(), p.nOwned())
+    );
     const scalar tLag = clock.timeIncrement();
     scalar tVtk = 0;
     if (vtkWriter_.valid())

@@ -22,8 +22,9 @@ void Foam::dem::materialTable::readMaterial
     checkKeywords(d, isPhase ? phaseKeys : wallKeys);
     names_.append(name);
     // Plausible ranges (checked here so that every law sees valid entries):
-    // no solid is denser than 1e5 kg/m^3 or stiffer than 1e13 Pa; a
-    // linear spring above 1e12 N/m or below 1e-3 N/m is a typo
+    // no solid is denser than 1e5 kg/m^3 or stiffer than 1e13 Pa, no
+    // linear spring above 1e12 N/m (a very soft one is caught by the time
+    // step: dpmHopperFoam checks the DEM step against deltaT)
     density_.push_back
     (
         isPhase ? readScalarInRange(d, "density", 1e-3, 1e5) : 0
@@ -31,8 +32,8 @@ void Foam::dem::materialTable::readMaterial
     readScalarInRange(d, "restitution", 0, 1, true);
     readScalarInRange(d, "friction", 0, 10);
     readScalarInRangeOrDefault(d, "rollingFriction", 0, 0, 10);
-    readScalarInRangeOrDefault(d, "kn", 1, 1e-3, 1e12);
-    readScalarInRangeOrDefault(d, "kt", 1, 1e-3, 1e12);
+    readScalarInRangeOrDefault(d, "kn", 1, 0, 1e12, true);
+    readScalarInRangeOrDefault(d, "kt", 1, 0, 1e12, true);
     readScalarInRangeOrDefault(d, "ktRatio", 1, 1e-3, 10);
     readScalarInRangeOrDefault(d, "youngsModulus", 1, 1e3, 1e13);
     dicts_.append(new dictionary(d));

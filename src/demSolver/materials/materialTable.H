@@ -36,8 +36,8 @@ Usage
         glass                        // phase name
         {
             density         2500;    // [kg/m^3], [1e-3, 1e5], required
-            kn              250;     // [N/m], [1e-3, 1e12], linear law
-            kt              71.4;    // [N/m], [1e-3, 1e12], optional (ktRatio*kn)
+            kn              250;     // [N/m], (0, 1e12], linear law
+            kt              71.4;    // [N/m], (0, 1e12], optional (ktRatio*kn)
             ktRatio         0.2857;  // [1e-3, 10], optional (2/7)
             youngsModulus   5e6;     // [Pa], [1e3, 1e13], Hertz law
             poissonsRatio   0.3;     // [-], (-1, 0.5), Hertz law
@@ -71,6 +71,7 @@ SourceFiles
 #include "dictionary.H"
 #include "pairCoeffs.H"
 #include "wordList.H"
+#include "scalarList.H"
 #include "PtrList.H"
 #include <vector>
 
@@ -103,6 +104,11 @@ public:
     const wordList& names() const { return names_; }
     const word& name(const label i) const { return names_[i]; }
     scalar density(const label phase) const { return density_[phase]; }
+    //- Density of every phase, in phase order [kg/m^3]
+    scalarList densities() const
+    {
+        return scalarList(density_.begin(), density_.end());
+    }
     const dictionary& materialDict(const label i) const { return dicts_[i]; }
 
     //- Index of a phase or wall material by name (FatalIOError if unknown)

@@ -135,7 +135,7 @@ TEST(badInput, implausiblePhysicalQuantities)
         {"density 1e300; kn 100;", "density"},
         {"density 0; kn 100;", "density"},
         {"density 2500; kn 1e30;", "kn"},
-        {"density 2500; kn 1e-6;", "kn"},
+        {"density 2500; kn -1;", "kn"},
         {"density 2500; kn 100; kt 1e40;", "kt"},
         {"density 2500; kn 100; ktRatio 1e5;", "ktRatio"},
     };
