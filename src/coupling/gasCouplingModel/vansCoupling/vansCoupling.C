@@ -3,6 +3,7 @@
 #include "uniformDimensionedFields.H"
 #include "fvc.H"
 #include "mathematicalConstants.H"
+#include "demDictRead.H"
 
 namespace
 {
@@ -12,6 +13,24 @@ Foam::dragModel::formulation readFormulation(const Foam::dictionary& dict)
     (
         "formulation", dict, Foam::dragModel::formulation::A
     );
+}
+
+//- The coupling dictionary with only known entries (FatalIOError naming
+//- the nearest known one otherwise)
+const Foam::dictionary& checked(const Foam::dictionary& dict)
+{
+    Foam::wordList known
+    ({
+        "formulation", "drag", "dragModel", "alphaMin", "voidFraction",
+        "interpolation"
+    });
+    for (const char* key : {"drag", "dragModel"})
+    {
+        Foam::word law;
+        if (dict.readIfPresent(key, law)) known.append(law + "Coeffs");
+    }
+    Foam::dem::checkKeywords(dict, known);
+    return dict;
 }
 
 //- The voidFraction sub-dictionary, { type centre; } if absent
@@ -48,7 +67,7 @@ Foam::vansCoupling::vansCoupling
     gasCouplingModel(mesh, cloud),
     twoWay_(twoWay),
     gas_(mesh, gravity(mesh)),
-    drag_(dragModel::New(dict, readFormulation(dict))),
+    drag_(dragModel::New(checked(dict), readFormulation(dict))),
     locator_(mesh),
     voidFraction_
     (
