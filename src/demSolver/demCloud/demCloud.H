@@ -113,6 +113,14 @@ public:
         std::vector<vector> wallXi;
     };
 
+    //- CPU seconds of this thread in the parts of the step (profiling)
+    struct cpuTimes
+    {
+        scalar pairs = 0;
+        scalar walls = 0;
+        scalar lists = 0;
+    };
+
 private:
 
     dictionary dict_;
@@ -177,6 +185,10 @@ private:
     //- Builds before this cloud's search existed (restart): the reorder
     //  counter is search_.nBuilds() + buildOffset_
     label buildOffset_;
+
+    //- Accumulate cpuTimes (off by default: two clock reads per part)
+    bool profile_ = false;
+    cpuTimes cpu_;
 
     // Private Member Functions
 
@@ -288,6 +300,11 @@ public:
         //- Sum the contacts' elastic energy from the next step on (costs
         //- a few per cent of the contact loop)
         void trackEnergy(const bool on = true) { trackEnergy_ = on; }
+
+        //- Accumulate the CPU time of pair forces, wall forces and list
+        //- builds from now on (integration and the rest: step minus these)
+        void profile(const bool on = true) { profile_ = on; }
+        const cpuTimes& cpuTime() const { return cpu_; }
 
         //- Elastic energy of the normal springs at the last force
         //- evaluation [J] (zero unless trackEnergy)

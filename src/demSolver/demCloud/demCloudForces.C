@@ -1,9 +1,23 @@
 #include "demCloud.H"
 #include "tangentialSpring.H"
 #include <algorithm>
+#include <ctime>
+
+namespace
+{
+//- CPU seconds of the calling thread
+double threadCpu()
+{
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9*ts.tv_nsec;
+}
+}
+
 
 void Foam::dem::demCloud::rebuildLists()
 {
+    const double cpu0 = profile_ ? threadCpu() : 0;
     particleStore& p = particles_;
 
     // Save the active pair histories by global ids
@@ -61,6 +75,7 @@ void Foam::dem::demCloud::rebuildLists()
     buildWallCandidates();
     displacementBound_ = 0;
     listValid_ = true;
+    if (profile_) cpu_.lists += threadCpu() - cpu0;
 }
 
 
@@ -225,8 +240,15 @@ void Foam::dem::demCloud::computeForces()
     particles_.clearForces();
     maxOverlapRatio_ = 0;
     elasticEnergy_ = 0;
+    const double cpu0 = profile_ ? threadCpu() : 0;
     pairForces();
+    const double cpu1 = profile_ ? threadCpu() : 0;
     wallForces();
+    if (profile_)
+    {
+        cpu_.pairs += cpu1 - cpu0;
+        cpu_.walls += threadCpu() - cpu1;
+    }
 }
 
 

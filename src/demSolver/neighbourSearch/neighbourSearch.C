@@ -1,11 +1,11 @@
 #include "neighbourSearch.H"
+#include "error.H"
 #include <algorithm>
 
 Foam::dem::neighbourSearch::neighbourSearch(const scalar skin)
 :
     skin_(skin),
     origin_(Zero),
-    nCells0_(std::uint64_t(1)),
     nBuilds_(0),
     nCandidates_(0)
 {}
@@ -13,12 +13,64 @@ Foam::dem::neighbourSearch::neighbourSearch(const scalar skin)
 
 std::uint64_t Foam::dem::neighbourSearch::key
 (
-    const label i, const label j, const label k
+    const level& lv, const label i, const label j, const label k
+)
+{
+    // Mixed radix over the level's cell counts: ordered by (i, j, k), so
+    // the cells (i, j, k0..k1) are one contiguous range of keys
+    return (std::uint64_t(i)*lv.n[1] + std::uint64_t(j))*lv.n[2]
+      + std::uint64_t(k);
+}
+
+
+void Foam::dem::neighbourSearch::setCells
+(
+    level& lv, const boundBox& bb, const particleStore& p
 ) const
 {
-    // 21 bits per direction: unique for up to 2e6 cells per direction
-    return
-        (std::uint64_t(i) << 42) | (std::uint64_t(j) << 21) | std::uint64_t(k);
+    const vector span = bb.span() + vector::uniform(2*(skin_ + SMALL));
+    long double nTotal = 1, nAxis = 1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const long double nd = std::floor((long double)(span[d])/lv.h) + 1;
+        nAxis = std::max(nAxis, nd);
+        nTotal *= nd;
+        lv.n[d] = nd < (long double)(maxCellsPerAxis)
+            ? std::uint64_t(nd) : maxCellsPerAxis;
+    }
+    if
+    (
+        nTotal >= (long double)(maxCells)
+     || nAxis >= (long double)(maxCellsPerAxis)
+    )
+    {
+        // Name the particle farthest from the median position: the one
+        // that escaped
+        const label n = p.size();
+        point med;
+        for (direction d = 0; d < 3; ++d)
+        {
+            std::vector<scalar> c(n);
+            for (label i = 0; i < n; ++i) c[i] = p.x()[i][d];
+            std::nth_element(c.begin(), c.begin() + n/2, c.end());
+            med[d] = c[n/2];
+        }
+        label far = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            if (magSqr(p.x()[i] - med) > magSqr(p.x()[far] - med)) far = i;
+        }
+        FatalErrorInFunction
+            << "The linked cells of " << lv.h << " m (2 r_min + skin, "
+            << "doubled per level) hold at most 2^63 cells in all and "
+            << maxCellsPerAxis << " along an axis (64-bit keys, label "
+            << "cell indices); the particles' bounding box " << bb
+            << " would need " << double(nTotal) << " cells, "
+            << double(nAxis) << " along one axis." << nl
+            << "    Particle " << far << " at " << p.x()[far]
+            << " stretches the box (has it escaped the domain? remove "
+            << "escaped particles with an outlet)" << abort(FatalError);
+    }
 }
 
 
@@ -27,7 +79,8 @@ Foam::scalar Foam::dem::neighbourSearch::maxDisplacement
     const particleStore& p
 ) const
 {
-    if (label(x0_.size()) != p.size()) return GREAT;
+    // No list for this store yet: report a displacement past any skin
+    if (label(x0_.size()) != p.size()) return VGREAT;
     scalar m2 = 0;
     const vector* x = p.x();
     for (label i = 0; i < p.size(); ++i)
@@ -57,7 +110,7 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
     nCandidates_ = 0;
     if (n == 0) return;
 
-    scalar rMin = GREAT;
+    scalar rMin = 0.5*d[0];
     boundBox bb(x[0], x[0]);
     for (label i = 0; i < n; ++i)
     {
@@ -80,6 +133,7 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
             {
                 levels_[m].h = h0*std::ldexp(1.0, m);
                 levels_[m].rMax = 0;
+                setCells(levels_[m], bb, p);
             }
         }
         level& lv = levels_[l];
@@ -87,7 +141,7 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
         const vector rel = (x[i] - origin_)/lv.h;
         lv.cells.push_back
         ({
-            key(label(rel.x()), label(rel.y()), label(rel.z())), i
+            key(lv, label(rel.x()), label(rel.y()), label(rel.z())), i
         });
     }
     for (level& lv : levels_)
@@ -110,12 +164,16 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
             const label i0 = max(0, label(std::floor(lo.x())));
             const label j0 = max(0, label(std::floor(lo.y())));
             const label k0 = max(0, label(std::floor(lo.z())));
-            const label i1 = label(hi.x()), j1 = label(hi.y()), k1 = label(hi.z());
+            // Clamped to the box: a key past the last cell of an axis
+            // would alias a cell of the next row
+            const label i1 = min(label(hi.x()), label(lv.n[0]) - 1);
+            const label j1 = min(label(hi.y()), label(lv.n[1]) - 1);
+            const label k1 = min(label(hi.z()), label(lv.n[2]) - 1);
             for (label ci = i0; ci <= i1; ++ci)
             for (label cj = j0; cj <= j1; ++cj)
             {
-                const std::uint64_t kLo = key(ci, cj, k0);
-                const std::uint64_t kHi = key(ci, cj, k1);
+                const std::uint64_t kLo = key(lv, ci, cj, k0);
+                const std::uint64_t kHi = key(lv, ci, cj, k1);
                 auto it = std::lower_bound
                 (
                     lv.cells.begin(), lv.cells.end(),
@@ -142,10 +200,13 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
 
 namespace
 {
+// Morton keys interleave 21 bits per axis (63 bits)
+constexpr std::uint64_t mortonMax = (1ULL << 21) - 1;
+
 // Spread the low 21 bits of v to every third bit
 std::uint64_t spread3(std::uint64_t v)
 {
-    v &= 0x1fffff;
+    v &= mortonMax;
     v = (v | v << 32) & 0x1f00000000ffffULL;
     v = (v | v << 16) & 0x1f0000ff0000ffULL;
     v = (v | v << 8) & 0x100f00f00f00f00fULL;
@@ -164,20 +225,27 @@ Foam::labelList Foam::dem::neighbourSearch::localityOrder
     const label n = p.nOwned();
     std::vector<std::pair<std::uint64_t, label>> k(n);
     const vector* x = p.x();
-    scalar h = GREAT;
+    if (n == 0) return labelList();
+    scalar h = p.d()[0];
     for (label i = 0; i < n; ++i) h = min(h, p.d()[i]);
     h += skin_;
-    vector lo = vector::uniform(GREAT);
+    vector lo = x[0];
     for (label i = 0; i < n; ++i) lo = min(lo, x[i]);
+    // Cells past 2^21 per axis (a box of 2e6 cells) are clamped to the
+    // last: only the order's locality suffers, not the lists
+    auto cell = [h](const scalar c)
+    {
+        return std::uint64_t(min(c/h, scalar(mortonMax)));
+    };
     for (label i = 0; i < n; ++i)
     {
         // Morton (Z-order) key of the cell: a space-filling curve
-        const vector rel = (x[i] - lo)/h;
+        const vector rel = x[i] - lo;
         k[i] =
         {
-            spread3(std::uint64_t(rel.x()))
-          | spread3(std::uint64_t(rel.y())) << 1
-          | spread3(std::uint64_t(rel.z())) << 2,
+            spread3(cell(rel.x()))
+          | spread3(cell(rel.y())) << 1
+          | spread3(cell(rel.z())) << 2,
             i
         };
     }

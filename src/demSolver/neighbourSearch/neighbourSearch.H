@@ -16,7 +16,11 @@ Description
     candidates per particle do not grow with the size ratio (Ogarko &
     Luding 2012). Cells are keyed by their integer coordinates and found
     by binary search in the sorted keys: memory is O(N) whatever the
-    domain's extent.
+    domain's extent. A key is the mixed-radix number (i n_y + j) n_z + k
+    of the level's cell counts, 64 bits: the particles' bounding box may
+    hold up to 2^63 cells of the finest level, and labelMax along an axis
+    (for example 2e6 cells per axis, or 2e9 along a thin column). A box beyond that (a particle
+    escaped far from the domain) is a FatalError naming the particle.
 
     A pair (i, j) is listed once (Newton's third law is applied by the
     caller) when its gap is below the skin. The list stays valid until a
@@ -39,10 +43,18 @@ namespace dem
 
 class neighbourSearch
 {
+    //- Most cells of one level in the bounding box: 64-bit keys
+    static constexpr std::uint64_t maxCells = 1ULL << 63;
+
+    //- Most cells along one axis: cell indices are labels
+    static constexpr std::uint64_t maxCellsPerAxis = std::uint64_t(labelMax);
+
     struct level
     {
         scalar h;
         scalar rMax;
+        //- Cells along x, y, z over the bounding box
+        std::uint64_t n[3];
         //- Sorted (cell key, particle) pairs
         std::vector<std::pair<std::uint64_t, label>> cells;
     };
@@ -51,13 +63,23 @@ class neighbourSearch
     std::vector<level> levels_;
     std::vector<label> levelOf_;
     point origin_;
-    FixedList<std::uint64_t, 3> nCells0_;
     std::vector<vector> x0_;
     std::vector<label> pairs_;
     label nBuilds_;
     label nCandidates_;
 
-    std::uint64_t key(const label i, const label j, const label k) const;
+    //- Key of cell (i, j, k) of a level
+    static std::uint64_t key
+    (
+        const level& lv, const label i, const label j, const label k
+    );
+
+    //- Cell counts of a level over the box; FatalError past the limits
+    //  naming the particle farthest from the median position
+    void setCells
+    (
+        level& lv, const boundBox& bb, const particleStore& p
+    ) const;
 
 public:
 

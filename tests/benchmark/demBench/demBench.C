@@ -3,30 +3,53 @@ Application
     demBench
 
 Description
-    Timed benchmark of the DEM engine (not a pass/fail test). Builds a
-    settled, dense bed in a box with flat walls (or in the triangulated
-    hopper), then times a fixed number of steps and prints particle-steps
-    per second and the memory per particle.
+    Timed benchmark of the DEM engine (not a pass/fail test) on beds built
+    the way peers build theirs: random non-overlapping placement at rest
+    (largest first, multi-level placementGrid), settled under gravity,
+    cached in a checkpoint, then a fixed number of steps timed from the
+    cached bed in a fresh process. Prints particle-steps per second (wall
+    and per CPU second), bytes per particle, listed pairs and contacts per
+    particle, the CPU split (pairs, walls, lists, integration and the
+    rest) and the settings, as one line of key=value a script can read
+    ("demBench-result ...").
 
     Physics (comparable with other codes): linear spring-dashpot with
     tangential history, kn = 250 N/m, kt = 2/7 kn, e = 0.5, friction 0.5,
     density 2500 kg/m^3, gravity, time step 1/20 of the collision time of
-    the smallest pair, Verlet skin 0.3 of the mean diameter.
+    the smallest pair, Verlet skin 0.3 of the number-mean diameter.
+    Settling uses 1/10 of the collision time (not timed).
 
     Beds:
-      mono    d = 0.68 mm, particles on a simple-cubic lattice at contact
-              (about six contacts each), relaxed under gravity until at rest
-      poly10  d uniform by number in [0.2, 2.0] mm, placed at random
-              (solids fraction 0.4, largest first) and compacted by
-              gravity until at rest
-      hopper  the mono bed inside the 6 cm hopper STL of hopperMonodisperse
-              (triangulated walls), poured and settled
+      mono       d = 0.68 mm, 1e5 beads placed at solids fraction 0.3 in a
+                 3 cm x 3 cm flat-walled box (open top), poured and settled
+                 until the mean speed is below 1 mm/s
+      polyR      R = 10, 20, 50: d uniform over [2 mm/R, 2 mm] by number
+                 (-basis number) or by volume (-basis volume), 5e4 beads
+                 placed at the highest solids fraction random placement
+                 reaches (0.45 by number) in a box of footprint
+                 min(3 cm, settled height) and settled (limit -settleSteps)
+      hopper     15540 beads of 0.68 mm poured into the 6 cm hopper STL of
+                 hopperMonodisperse (the gate plane at z = 0 closed), at
+                 rest
+      discharge  the settled hopper bed with the gate open: particles below
+                 z = -2 cm are removed (lists rebuilt as they leave); the
+                 rate counts the particles present at each step
 
 Usage
-    demBench [-bed mono|poly10|hopper] [-n N] [-steps S]
+    demBench [-bed mono|poly10|poly20|poly50|hopper|discharge]
+             [-basis number|volume] [-n N] [-steps S] [-settleSteps S]
+             [-packing FILE] [-box L] [-surface STL] [-cache DIR] [-insertOnly]
+             [-ratio R]
+
+    -insertOnly times the placement alone (CPU seconds per particle).
+    -packing FILE times the particles of any checkpoint (phase 'glass')
+    in the bed's walls (a box of footprint -box, 3 cm by default, or the
+    hopper): the same bed can be timed by other codes and by this one.
 \*---------------------------------------------------------------------------*/
 #include "argList.H"
 #include "demCloud.H"
+#include "demCheckpoint.H"
+#include "placementGrid.H"
 #include "IStringStream.H"
 #include "OStringStream.H"
 #include "clockTime.H"
@@ -34,6 +57,7 @@ Usage
 #include "OSspecific.H"
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <unistd.h>
 
@@ -41,6 +65,20 @@ using namespace Foam;
 
 namespace
 {
+
+const scalar pi = constant::mathematical::pi;
+
+//- Largest diameter of the poly beds [m]
+const scalar polyDMax = 2e-3;
+
+//- Mean speed below which a bed is at rest [m/s]
+const scalar restSpeed = 1e-3;
+
+//- Bottom of the hopper's outlet tube, where the gate plane is [m]
+const scalar hopperOutletZ = 0;
+
+//- Particles below this height leave the discharging hopper [m]
+const scalar hopperDrainZ = -0.02;
 
 //- Resident memory of this process [bytes]
 double rssBytes()
@@ -51,44 +89,183 @@ double rssBytes()
     return rss*sysconf(_SC_PAGESIZE);
 }
 
-std::string physics(const scalar skin, const std::string& walls)
+double cpuSeconds()
+{
+    return double(std::clock())/CLOCKS_PER_SEC;
+}
+
+std::string physics
+(
+    const scalar skin,
+    const std::string& walls,
+    const label collisionTimeRatio
+)
 {
     OStringStream os;
     os  << "contactModel linearSpringDashpot;"
-        << " collisionTimeRatio 20; skin " << skin << ";"
-        << " phases { glass { density 2500; kn 250; restitution 0.5;"
+        << " collisionTimeRatio " << collisionTimeRatio << "; skin " << skin
+        << "; phases { glass { density 2500; kn 250; restitution 0.5;"
         << " friction 0.5; } }"
         << " wallMaterials { steel { kn 250; restitution 0.5; friction 0.5; } }"
         << " walls { " << walls.c_str() << " }";
     return os.str();
 }
 
-std::string boxWalls(const scalar Lx, const scalar Ly)
+std::string boxWalls(const scalar L)
 {
     OStringStream os;
     os  << " x0 { type plane; point (0 0 0); normal (1 0 0); material steel; }"
-        << " x1 { type plane; point (" << Lx << " 0 0); normal (-1 0 0); material steel; }"
+        << " x1 { type plane; point (" << L << " 0 0); normal (-1 0 0); material steel; }"
         << " y0 { type plane; point (0 0 0); normal (0 1 0); material steel; }"
-        << " y1 { type plane; point (0 " << Ly << " 0); normal (0 -1 0); material steel; }"
+        << " y1 { type plane; point (0 " << L << " 0); normal (0 -1 0); material steel; }"
         << " z0 { type plane; point (0 0 0); normal (0 0 1); material steel; }";
     return os.str();
 }
 
-//- Settle until the kinetic energy per particle is below m g d / 1e4
-void settle(dem::demCloud& cloud, const scalar dRef, const scalar maxTime)
+std::string hopperWalls(const fileName& stl, const bool gate)
 {
-    const dem::particleStore& p = cloud.particles();
-    const scalar eRef = 1e-4*p.totalMass()/max(p.size(), 1)*9.81*dRef;
+    std::string w =
+        "hopper { type triSurface; file \"" + stl + "\"; material steel; }";
+    if (gate)
+    {
+        OStringStream os;
+        os  << " gate { type plane; point (0 0 " << hopperOutletZ
+            << "); normal (0 0 1); material steel; }";
+        w += os.str();
+    }
+    return w;
+}
+
+//- Radius of the hopper (hopperMonodisperse: tube 5 mm to z = 2 mm, cone
+//  to 6 cm at z = 5.2 cm, cylinder above) at height z [m]
+scalar hopperRadius(const scalar z)
+{
+    if (z < 0.002) return 0.0025;
+    return z < 0.052 ? 0.0025 + (z - 0.002)*0.55 : 0.03;
+}
+
+//- Diameters of a bed, largest first
+std::vector<scalar> sizes
+(
+    const word& bed,
+    const word& basis,
+    const label n,
+    std::mt19937_64& gen
+)
+{
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<scalar> ds(n, 0.68e-3);
+    if (bed.substr(0, 4) == "poly")
+    {
+        const scalar ratio = readScalar(IStringStream(bed.substr(4))());
+        const scalar dMin = polyDMax/ratio;
+        for (scalar& d : ds)
+        {
+            if (basis == "number")
+            {
+                d = dMin + (polyDMax - dMin)*u(gen);
+            }
+            else
+            {
+                // Uniform by volume: number density ~ d^-3, by inversion
+                const scalar a = 1/sqr(dMin), b = 1/sqr(polyDMax);
+                d = 1/std::sqrt(a - (a - b)*u(gen));
+            }
+        }
+    }
+    std::sort(ds.rbegin(), ds.rend());
+    return ds;
+}
+
+scalar totalVolume(const std::vector<scalar>& ds)
+{
+    scalar v = 0;
+    for (const scalar d : ds) v += pi/6*d*d*d;
+    return v;
+}
+
+//- Random sequential placement, largest first, in a region given by a
+//  point sampler; returns the CPU seconds per particle placed
+scalar place
+(
+    dem::demCloud& cloud,
+    const std::vector<scalar>& ds,
+    const std::function<bool(scalar, vector&)>& sample
+)
+{
+    const scalar t0 = cpuSeconds();
+    dem::placementGrid grid(ds.front());
+    label nFailed = 0;
+    for (const scalar d : ds)
+    {
+        vector x;
+        label attempt = 0;
+        for (; attempt < 1000000; ++attempt)
+        {
+            if (sample(0.5*d, x) && !grid.overlaps(x, 0.5*d)) break;
+        }
+        if (attempt == 1000000)
+        {
+            ++nFailed;
+            continue;
+        }
+        grid.add(x, 0.5*d);
+        cloud.addParticle(x, Zero, d, 0);
+    }
+    if (nFailed)
+    {
+        FatalErrorInFunction
+            << nFailed << " of " << ds.size() << " particles found no room"
+            << exit(FatalError);
+    }
+    return (cpuSeconds() - t0)/ds.size();
+}
+
+scalar meanSpeed(const dem::particleStore& p)
+{
+    scalar s = 0;
+    for (label i = 0; i < p.nOwned(); ++i) s += mag(p.U()[i]);
+    return s/max(p.nOwned(), 1);
+}
+
+//- Settle until the mean speed is below restSpeed (checked every 200
+//  steps after the fall time tFall) or maxSteps; true if at rest
+bool settle(dem::demCloud& cloud, const scalar tFall, const label maxSteps)
+{
     label s = 0;
-    while (cloud.time() < maxTime)
+    bool rest = false;
+    while (s < maxSteps)
     {
         cloud.step();
-        if (++s % 500 == 0 && cloud.kineticEnergy()/p.size() < eRef) break;
+        if
+        (
+            ++s % 200 == 0 && cloud.time() > tFall
+         && meanSpeed(cloud.particles()) < restSpeed
+        )
+        {
+            rest = true;
+            break;
+        }
     }
-    Info<< "demBench: settled at t = " << cloud.time() << " s ("
-        << (cloud.time() >= maxTime ? "time limit" : "at rest") << ")"
-        << ", max overlap/d " << cloud.maxOverlapRatio() << ", KE/N "
-        << cloud.kineticEnergy()/p.size() << " J" << endl;
+    Info<< "demBench: settled " << s << " steps to t = " << cloud.time()
+        << " s (" << (rest ? "at rest" : "step limit") << "), mean speed "
+        << meanSpeed(cloud.particles()) << " m/s, max overlap/d "
+        << cloud.maxOverlapRatio() << endl;
+    return rest;
+}
+
+//- Pair contacts (overlapping listed pairs) in the current lists
+label nPairContacts(const dem::demCloud& cloud)
+{
+    const dem::particleStore& p = cloud.particles();
+    const label* pr = cloud.search().pairs();
+    label c = 0;
+    for (label k = 0; k < cloud.search().nPairs(); ++k)
+    {
+        const label i = pr[2*k], j = pr[2*k + 1];
+        if (mag(p.x()[i] - p.x()[j]) < 0.5*(p.d()[i] + p.d()[j])) ++c;
+    }
+    return c;
 }
 
 } // End anonymous namespace
@@ -98,155 +275,248 @@ int main(int argc, char* argv[])
 {
     argList::noParallel();
     argList::noBanner();
-    argList::addOption("bed", "name", "mono (default), poly10 or hopper");
-    argList::addOption("n", "N", "particles (1e5 mono, 5e4 poly10, 15540 hopper)");
-    argList::addOption("steps", "S", "timed steps (1000)");
-    argList::addOption("surface", "file", "hopper STL (hopper bed)");
+    argList::addOption("bed", "name", "mono (default), poly10, poly20, poly50, hopper, discharge");
+    argList::addOption("basis", "word", "number (default) or volume: poly size distribution");
+    argList::addOption("n", "N", "particles (1e5 mono, 5e4 poly, 15540 hopper)");
+    argList::addOption("steps", "S", "timed steps (1000; 20000 discharge)");
+    argList::addOption("settleSteps", "S", "most settling steps (1e6; 20000 poly)");
+    argList::addOption("packing", "file", "time the particles of this checkpoint");
+    argList::addOption("box", "L", "box footprint for -packing [m] (0.03)");
+    argList::addOption("surface", "file", "hopper STL (constant/triSurface/hopper.stl)");
+    argList::addOption("cache", "dir", "folder of the settled beds (demBenchCache)");
+    argList::addBoolOption("insertOnly", "time the placement of the bed only");
+    argList::addOption("ratio", "R", "collisionTimeRatio of the timed run (20)");
     argList args(argc, argv, false, false, false);
     const word bed = args.getOrDefault<word>("bed", "mono");
-    const label steps = args.getOrDefault<label>("steps", 1000);
-    label n = args.getOrDefault<label>
+    const word basis = args.getOrDefault<word>("basis", "number");
+    const bool poly = bed.substr(0, 4) == "poly";
+    const bool hopper = bed == "hopper" || bed == "discharge";
+    if
     (
-        "n", bed == "poly10" ? 50000 : (bed == "hopper" ? 15540 : 100000)
+        !(bed == "mono" || bed == "poly10" || bed == "poly20"
+       || bed == "poly50" || hopper)
+     || !(basis == "number" || basis == "volume")
+    )
+    {
+        FatalErrorInFunction
+            << "Unknown -bed " << bed << " or -basis " << basis
+            << exit(FatalError);
+    }
+    const label steps = args.getOrDefault<label>
+    (
+        "steps", bed == "discharge" ? 20000 : 1000
     );
+    const label n = args.getOrDefault<label>
+    (
+        "n", poly ? 50000 : (hopper ? 15540 : 100000)
+    );
+    const label settleSteps = args.getOrDefault<label>
+    (
+        "settleSteps", poly ? 20000 : 1000000
+    );
+    const fileName stl = args.getOrDefault<fileName>
+    (
+        "surface", "constant/triSurface/hopper.stl"
+    );
+    const fileName cacheDir =
+        args.getOrDefault<fileName>("cache", "demBenchCache");
+    if (steps < 1 || n < 1 || settleSteps < 0)
+    {
+        FatalErrorInFunction
+            << "-steps and -n must be >= 1, -settleSteps >= 0"
+            << exit(FatalError);
+    }
 
-    const double rss0 = rssBytes();
     std::mt19937_64 gen(1);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::unique_ptr<dem::demCloud> cloud;
+    std::vector<scalar> ds(sizes(bed, basis, n, gen));
+    const scalar vol = totalVolume(ds);
+    const scalar dMean = [&]{ scalar s = 0; for (scalar d : ds) s += d; return s/n; }();
+    // Footprint: 3 cm, or the settled height (solids fraction 0.6) if less
+    scalar L = args.getOrDefault<scalar>
+    (
+        "box", min(0.03, std::cbrt(vol/0.6))
+    );
+    const std::string bedName =
+        std::string(hopper ? "hopper" : bed.c_str())
+      + (poly ? "_" + std::string(basis) : std::string())
+      + "_" + std::to_string(n);
+    fileName packing;
+    scalar insertCpu = -1;
 
-    if (bed == "mono")
+    if (args.found("packing"))
     {
-        const scalar d = 0.68e-3;
-        const label nx = label(std::ceil(std::sqrt(n/20.0)));
-        const scalar L = nx*d;
-        IStringStream is(physics(0.3*d, boxWalls(L, L)));
-        cloud.reset(new dem::demCloud(dictionary(is), vector(0, 0, -9.81)));
-        for (label k = 0; cloud->particles().size() < n; ++k)
-        for (label j = 0; j < nx && cloud->particles().size() < n; ++j)
-        for (label i = 0; i < nx && cloud->particles().size() < n; ++i)
-        {
-            cloud->addParticle
-            (
-                vector(d*(i + 0.5), d*(j + 0.5), d*(k + 0.5) - 1e-6), Zero, d, 0
-            );
-        }
-        settle(*cloud, d, 0.2);
-    }
-    else if (bed == "poly10")
-    {
-        // Random sequential addition in a cube (solids fraction 0.4),
-        // largest first, then compacted by gravity
-        const scalar dMin = 0.2e-3, dMax = 2.0e-3, dMean = 1.1e-3;
-        std::vector<scalar> ds(n);
-        scalar vol = 0;
-        for (scalar& d : ds)
-        {
-            d = dMin + (dMax - dMin)*u(gen);
-            vol += constant::mathematical::pi/6*d*d*d;
-        }
-        std::sort(ds.rbegin(), ds.rend());
-        const scalar L = std::cbrt(vol/0.4);
-        IStringStream is(physics(0.3*dMean, boxWalls(L, L)));
-        cloud.reset(new dem::demCloud(dictionary(is), vector(0, 0, -9.81)));
-        const scalar H = L;
-        // Grid of cells of dMax for the overlap check
-        const label nc = label(L/dMax) + 1, ncz = label(H/dMax) + 1;
-        std::vector<std::vector<label>> cells(nc*nc*ncz);
-        std::vector<vector> xs;
-        for (const scalar d : ds)
-        {
-            for (label attempt = 0; attempt < 100000; ++attempt)
-            {
-                const vector x
-                (
-                    0.5*d + (L - d)*u(gen), 0.5*d + (L - d)*u(gen),
-                    0.5*d + (H - d)*u(gen)
-                );
-                const label ci = label(x.x()/dMax), cj = label(x.y()/dMax);
-                const label ck = label(x.z()/dMax);
-                bool ok = true;
-                for (label a = max(ci - 1, 0); ok && a <= min(ci + 1, nc - 1); ++a)
-                for (label b = max(cj - 1, 0); ok && b <= min(cj + 1, nc - 1); ++b)
-                for (label c = max(ck - 1, 0); ok && c <= min(ck + 1, ncz - 1); ++c)
-                {
-                    for (const label o : cells[(a*nc + b)*ncz + c])
-                    {
-                        const scalar dc = 0.5*(d + ds[o]);
-                        if (magSqr(xs[o] - x) < dc*dc) { ok = false; break; }
-                    }
-                }
-                if (ok)
-                {
-                    cells[(ci*nc + cj)*ncz + ck].push_back(label(xs.size()));
-                    xs.push_back(x);
-                    cloud->addParticle(x, Zero, d, 0);
-                    break;
-                }
-            }
-        }
-        n = cloud->particles().size();
-        settle(*cloud, dMean, 0.1);
-    }
-    else if (bed == "hopper")
-    {
-        const fileName stl = args.getOrDefault<fileName>
-        (
-            "surface", "constant/triSurface/hopper.stl"
-        );
-        const scalar d = 0.68e-3;
-        IStringStream is
-        (
-            physics
-            (
-                0.3*d,
-                "hopper { type triSurface; file \"" + stl + "\";"
-                " material steel; }"
-                " gate { type plane; point (0 0 0); normal (0 0 1);"
-                " material steel; }"
-            )
-        );
-        cloud.reset(new dem::demCloud(dictionary(is), vector(0, 0, -9.81)));
-        // Lattice inside the cone and cylinder (r < local radius - d)
-        for (label k = 0; cloud->particles().size() < n && k < 10000; ++k)
-        {
-            const scalar z = 0.002 + d*(k + 0.5);
-            const scalar R =
-                (z < 0.052 ? 0.0025 + (z - 0.002)*0.55 : 0.03) - d;
-            const label m = label(R/d);
-            for (label j = -m; j <= m && cloud->particles().size() < n; ++j)
-            for (label i = -m; i <= m && cloud->particles().size() < n; ++i)
-            {
-                const vector x(d*i, d*j, z);
-                if (sqr(x.x()) + sqr(x.y()) < sqr(R))
-                {
-                    cloud->addParticle(x, Zero, d, 0);
-                }
-            }
-        }
-        settle(*cloud, d, 0.3);
+        packing = args.get<fileName>("packing").expand();
+        L = args.getOrDefault<scalar>("box", 0.03);
     }
     else
     {
-        FatalErrorInFunction << "Unknown bed " << bed << exit(FatalError);
+        packing = cacheDir/fileName("demBench_" + bedName + ".h5");
+        const bool insertOnly = args.found("insertOnly");
+        if (insertOnly || !isFile(packing))
+        {
+            // Place and settle (not timed), cache, then time in a fresh
+            // process (the memory figure is then the timed bed's)
+            mkDir(cacheDir);
+            const std::string walls = hopper ? hopperWalls(stl, true) : boxWalls(L);
+            const dictionary settleDict(IStringStream(physics(0.3*dMean, walls, 10))());
+            dem::demCloud cloud(settleDict, vector(0, 0, -9.81));
+            std::uniform_real_distribution<double> u(0, 1);
+            scalar H = 0;
+            if (hopper)
+            {
+                // Fill the cone from the tube up to the height holding
+                // the beads at solids fraction 0.3
+                H = 0.002;
+                for (scalar v = 0; v < vol/0.3; H += 1e-4)
+                {
+                    v += pi*sqr(hopperRadius(H))*1e-4;
+                }
+                insertCpu = place
+                (
+                    cloud, ds,
+                    [&](scalar r, vector& x)
+                    {
+                        const scalar R = 0.03;
+                        x = vector
+                        (
+                            R*(2*u(gen) - 1), R*(2*u(gen) - 1),
+                            0.002 + r + (H - 0.002 - 2*r)*u(gen)
+                        );
+                        // Clear of the cone by r (its wall is at 61
+                        // degrees from the horizontal: normal distance)
+                        const scalar room = hopperRadius(x.z()) - 1.15*r;
+                        return sqr(x.x()) + sqr(x.y()) < sqr(room) && room > 0;
+                    }
+                );
+            }
+            else
+            {
+                // Mono: a pour from solids fraction 0.3; poly: the
+                // highest fraction placement reaches, then compaction
+                H = vol/(L*L*(poly ? (basis == "number" ? 0.45 : 0.4) : 0.3));
+                insertCpu = place
+                (
+                    cloud, ds,
+                    [&](scalar r, vector& x)
+                    {
+                        x = vector
+                        (
+                            r + (L - 2*r)*u(gen), r + (L - 2*r)*u(gen),
+                            r + (H - 2*r)*u(gen)
+                        );
+                        return true;
+                    }
+                );
+            }
+            Info<< "demBench: placed " << n << " particles below z = " << H
+                << " m, " << insertCpu*1e6 << " us CPU per particle" << endl;
+            if (insertOnly)
+            {
+                std::cout
+                    << "demBench-insert bed=" << bed << " basis="
+                    << (poly ? basis : "-") << " n=" << n
+                    << " cpuPerParticle=" << insertCpu << std::endl;
+                return 0;
+            }
+            settle(cloud, std::sqrt(2*H/9.81), settleSteps);
+            demCheckpoint::write(packing, cloud, nullptr, settleDict);
+            Info<< "demBench: cached the settled bed in " << packing << endl;
+            execv("/proc/self/exe", argv);
+            FatalErrorInFunction << "Cannot re-execute " << argv[0]
+                << exit(FatalError);
+        }
     }
 
-    const double bytes = (rssBytes() - rss0)/n;
-    const label builds0 = cloud->search().nBuilds();
-    clockTime clock;
-    const std::clock_t cpu0 = std::clock();
-    for (label s = 0; s < steps; ++s) cloud->step();
-    const scalar wall = clock.elapsedTime();
-    const scalar cpu = scalar(std::clock() - cpu0)/CLOCKS_PER_SEC;
+    // Timed run, from the packing (particles, velocities; no histories);
+    // the skin from the packing's number-mean diameter
+    scalar dMeanPacked = 0;
+    {
+        const demCheckpoint::data d(demCheckpoint::read(packing));
+        for (const double di : d.d) dMeanPacked += di/max(d.size(), 1);
+    }
+    const double rss0 = rssBytes();
+    const std::string walls =
+        hopper ? hopperWalls(stl, bed == "hopper") : boxWalls(L);
+    const label ratio = args.getOrDefault<label>("ratio", 20);
+    const dictionary dict
+    (
+        IStringStream(physics(0.3*dMeanPacked, walls, ratio))()
+    );
+    dem::demCloud cloud(dict, vector(0, 0, -9.81));
+    const dictionary packDict(IStringStream("file \"" + packing + "\";")());
+    const label n0 = demCheckpoint::addPacking(packDict, cloud);
+    dem::particleStore& p = cloud.particles();
+    scalar dMin = p.d()[0], dMax = p.d()[0];
+    for (label i = 0; i < n0; ++i)
+    {
+        dMin = min(dMin, p.d()[i]);
+        dMax = max(dMax, p.d()[i]);
+    }
 
-    Info<< "demBench: bed " << bed << ", " << n << " particles, "
-        << steps << " steps, dt " << cloud->deltaT() << " s, "
-        << scalar(cloud->search().nPairs())/n << " listed pairs per particle, "
-        << cloud->search().nBuilds() - builds0 << " list builds, "
-        << cloud->search().nLevels() << " levels" << nl
-        << "demBench: " << scalar(n)*steps/wall << " particle-steps/s "
-        << "(wall clock; " << scalar(n)*steps/cpu << " per CPU second), "
-        << bytes << " bytes per particle (resident), wall " << wall << " s"
-        << endl;
+    cloud.step();
+    cloud.profile();
+    const label builds0 = cloud.search().nBuilds();
+    label particleSteps = 0;
+    clockTime clock;
+    const double cpu0 = cpuSeconds();
+    for (label s = 0; s < steps; ++s)
+    {
+        particleSteps += p.nOwned();
+        cloud.step();
+        if (bed == "discharge")
+        {
+            for (label i = p.nOwned() - 1; i >= 0; --i)
+            {
+                if (p.x()[i].z() < hopperDrainZ) cloud.removeParticle(i);
+            }
+        }
+    }
+    const scalar wall = clock.elapsedTime();
+    const scalar cpu = cpuSeconds() - cpu0;
+    const double bytes = (rssBytes() - rss0)/n0;
+    const dem::demCloud::cpuTimes& ct = cloud.cpuTime();
+    const label nNow = max(p.nOwned(), 1);
+    const scalar pairsPer = scalar(cloud.search().nPairs())/nNow;
+    const scalar contactsPer = 2.0*nPairContacts(cloud)/nNow;
+    const scalar wallPer = scalar(cloud.nWallHistories())/nNow;
+
+    Info<< "demBench: bed " << bed << (poly ? " by " + basis : word())
+        << ", " << n0 << " particles (" << p.nOwned() << " at the end), "
+        << steps << " steps, dt " << cloud.deltaT() << " s, d "
+        << dMin << " - " << dMax << " m, skin " << cloud.search().skin()
+        << " m, " << cloud.search().nLevels() << " levels" << nl
+        << "demBench: " << scalar(particleSteps)/cpu
+        << " particle-steps per CPU second (" << scalar(particleSteps)/wall
+        << " per wall second), " << bytes << " bytes per particle" << nl
+        << "demBench: " << pairsPer << " listed pairs, " << contactsPer
+        << " pair contacts (coordination), " << wallPer
+        << " wall contacts per particle, "
+        << cloud.search().nBuilds() - builds0 << " list builds" << nl
+        << "demBench: CPU split: pairs " << 100*ct.pairs/cpu << " %, walls "
+        << 100*ct.walls/cpu << " %, lists " << 100*ct.lists/cpu
+        << " %, integration and the rest "
+        << 100*(cpu - ct.pairs - ct.walls - ct.lists)/cpu << " %" << endl;
+
+    // One line for scripts
+    std::cout
+        << "demBench-result bed=" << bed << " basis=" << (poly ? basis : "-")
+        << " packing=" << packing.c_str() << " n=" << n0
+        << " nEnd=" << p.nOwned() << " steps=" << steps
+        << " collisionTimeRatio=" << ratio
+        << " dt=" << cloud.deltaT() << " skin=" << cloud.search().skin()
+        << " dMin=" << dMin << " dMax=" << dMax
+        << " levels=" << cloud.search().nLevels()
+        << " particleStepsPerCpuSecond=" << scalar(particleSteps)/cpu
+        << " particleStepsPerWallSecond=" << scalar(particleSteps)/wall
+        << " cpuSeconds=" << cpu << " wallSeconds=" << wall
+        << " bytesPerParticle=" << bytes
+        << " listedPairsPerParticle=" << pairsPer
+        << " contactsPerParticle=" << contactsPer
+        << " wallContactsPerParticle=" << wallPer
+        << " listBuilds=" << cloud.search().nBuilds() - builds0
+        << " cpuPairs=" << ct.pairs << " cpuWalls=" << ct.walls
+        << " cpuLists=" << ct.lists
+        << " cpuRest=" << cpu - ct.pairs - ct.walls - ct.lists
+        << std::endl;
     return 0;
 }

@@ -1,6 +1,7 @@
-// The multi-level Verlet list equals the brute-force pair set for a
-// polydisperse system of size ratio 10, lists each pair once, and keeps
-// the candidate count linear in N.
+// The multi-level Verlet list equals the brute-force pair set for
+// polydisperse systems of size ratio 10, 50 and 100, lists each pair once,
+// keeps the candidate count linear in N, works past the old 21-bit cell
+// keys and stops with a message naming the limit beyond the 64-bit ones.
 #include "demTestTools.H"
 #include "neighbourSearch.H"
 #include <random>
@@ -48,6 +49,123 @@ TEST(neighbourSearch, polydisperseRatio10MatchesBruteForce)
     // A single grid with cells of the largest diameter would test
     // O(27 N rho d_max^3) candidates; the levels keep it near-linear
     EXPECT_LT(ns.nCandidates(), 40*n);
+}
+
+
+namespace
+{
+
+//- Pairs within range by brute force, and the list's pairs (each once)
+void checkAgainstBruteForce
+(
+    const dem::particleStore& p,
+    const dem::neighbourSearch& ns,
+    const double skin,
+    const size_t minPairs
+)
+{
+    const label n = p.size();
+    std::set<std::pair<label, label>> ref;
+    for (label i = 0; i < n; ++i)
+    for (label j = i + 1; j < n; ++j)
+    {
+        const double cut = 0.5*(p.d()[i] + p.d()[j]) + skin;
+        if (magSqr(p.x()[i] - p.x()[j]) < cut*cut) ref.insert({i, j});
+    }
+    std::set<std::pair<label, label>> got;
+    for (label k = 0; k < ns.nPairs(); ++k)
+    {
+        label i = ns.pairs()[2*k], j = ns.pairs()[2*k + 1];
+        if (i > j) std::swap(i, j);
+        EXPECT_TRUE(got.insert({i, j}).second) << "pair listed twice";
+    }
+    EXPECT_EQ(got, ref);
+    EXPECT_GT(ref.size(), minPairs);
+}
+
+} // End anonymous namespace
+
+
+TEST(neighbourSearch, sizeRatios10To100MatchBruteForce)
+{
+    // Diameters log-uniform over [1 mm/ratio, 1 mm] plus a tenth of the
+    // particles at the largest size, at random (overlapping) positions at
+    // solids fraction 0.3: pairs of every pair of levels
+    for (const double ratio : {10.0, 50.0, 100.0})
+    {
+        dem::particleStore p;
+        std::mt19937_64 gen{std::uint64_t(ratio)};
+        std::uniform_real_distribution<double> u(0, 1);
+        const label n = 4000;
+        const double dMax = 1e-3;
+        std::vector<double> ds(n);
+        double vol = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            ds[i] = i % 10 == 0 ? dMax : dMax/std::pow(ratio, u(gen));
+            vol += std::pow(ds[i], 3)*3.14159265/6;
+        }
+        const double L = std::cbrt(vol/0.3);
+        for (label i = 0; i < n; ++i)
+        {
+            p.add(vector(u(gen), u(gen), u(gen))*L, Zero, Zero, ds[i], 0, 2500);
+        }
+        const double skin = 0.3*dMax/ratio;
+        dem::neighbourSearch ns(skin);
+        ns.build(p);
+        SCOPED_TRACE("size ratio " + std::to_string(ratio));
+        // h_l = 2^l (d_min + s) up to d_max + s
+        const double dMin = *std::min_element(ds.begin(), ds.end());
+        EXPECT_EQ
+        (
+            ns.nLevels(),
+            label(std::ceil(std::log2((dMax + skin)/(dMin + skin)))) + 1
+        );
+        checkAgainstBruteForce(p, ns, skin, 1000);
+        EXPECT_LT(ns.nCandidates(), 60*n);
+    }
+}
+
+
+TEST(neighbourSearch, columnBeyond21BitKeys)
+{
+    // Touching pairs at both ends of a column 2^23 finest cells long (the
+    // former 21-bit keys wrapped there) and one 0.3 skin apart (listed)
+    dem::particleStore p;
+    const double d = 1e-3, skin = 1e-4, L = 9.3e3;
+    for (const double x0 : {0.0, L})
+    {
+        p.add(vector(x0, 0, 0), Zero, Zero, d, 0, 2500);
+        p.add(vector(x0 + d, 0, 0), Zero, Zero, d, 0, 2500);
+        p.add(vector(x0, 0, d + 0.3*skin), Zero, Zero, d, 0, 2500);
+        p.add(vector(x0, d + 2*skin, 0), Zero, Zero, d, 0, 2500);
+    }
+    dem::neighbourSearch ns(skin);
+    ns.build(p);
+    checkAgainstBruteForce(p, ns, skin, 3);
+    EXPECT_EQ(ns.nPairs(), 4);
+}
+
+
+TEST(neighbourSearch, boxBeyondKeysStopsNamingTheLimit)
+{
+    // An escaped particle 1e9 m away on every axis: 1e12 cells per axis
+    dem::particleStore p;
+    p.add(vector(0, 0, 0), Zero, Zero, 1e-3, 0, 2500);
+    p.add(vector(1e-3, 0, 0), Zero, Zero, 1e-3, 0, 2500);
+    p.add(vector(1e9, 1e9, 1e9), Zero, Zero, 1e-3, 0, 2500);
+    dem::neighbourSearch ns(1e-4);
+    std::string msg;
+    try
+    {
+        ns.build(p);
+    }
+    catch (const Foam::error& err)
+    {
+        msg = err.message();
+    }
+    EXPECT_NE(msg.find("2^63 cells"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("Particle 2"), std::string::npos) << msg;
 }
 
 

@@ -3,12 +3,21 @@ Class
     Foam::dem::placementGrid
 
 Description
-    Hash grid of spheres for non-overlapping random placement. Cells are
-    cubes of edge \f$ h \ge d_{max} \f$ [m] (the largest diameter that will
-    be stored or queried), so a sphere can only touch spheres in its own
-    and the 26 neighbouring cells. A candidate (x, r) overlaps sphere j if
-    \f$ |x - x_j| < r + r_j \f$. Cells are hashed (no dense array), so the
-    memory is proportional to the number of spheres whatever the extent.
+    Multi-level hash grid of spheres for non-overlapping random placement,
+    for any size ratio. Level l has cubic cells of edge
+    \f$ h_l = h\, 2^{-l} \f$ (h [m] the largest diameter that will be
+    stored or queried); a sphere of diameter d lives on the finest level
+    with \f$ h_l \ge d \f$ (at most maxLevels levels). A candidate (x, r)
+    overlaps sphere j if \f$ |x - x_j| < r + r_j \f$.
+
+    Every cell keeps its own level's spheres, and the spheres of all finer
+    levels whose centres lie in it. A query of radius r on level q (the
+    level it would be stored on) tests the own spheres of every coarser
+    level in the cells within \f$ r + r_{max,l} \f$ (at most 3 per axis),
+    and the spheres of level q and finer in the cells of level q within
+    \f$ r + h_q/2 \f$ (at most 3 per axis): the cost per query does not
+    grow with the size ratio. Cells are hashed (no dense array): memory is
+    proportional to the number of spheres times the levels below each.
 
 SourceFiles
     placementGrid.C
@@ -31,22 +40,59 @@ class particleStore;
 
 class placementGrid
 {
-    //- Cell edge [m]
+public:
+
+    //- Most levels: a size ratio of 2^19 against h. Smaller spheres go to
+    //  the finest level (still exact, more candidates per query)
+    static constexpr label maxLevels = 20;
+
+private:
+
+    struct cell
+    {
+        //- Spheres of this cell's level
+        std::vector<label> own;
+        //- Spheres of the finer levels with their centre in this cell
+        std::vector<label> finer;
+    };
+
+    struct level
+    {
+        scalar h = 0;
+        //- Largest radius of the level's own spheres
+        scalar rMax = 0;
+        std::unordered_map<std::uint64_t, cell> cells;
+    };
+
+    //- Coarsest cell edge [m]
     scalar h_;
+
+    std::vector<level> levels_;
 
     //- Stored centres and radii
     std::vector<vector> x_;
     std::vector<scalar> r_;
 
-    //- Sphere indices per hashed cell
-    std::unordered_map<std::uint64_t, std::vector<label>> cells_;
+    //- Level a sphere of radius r is stored on
+    label levelOf(const scalar r) const;
 
-    std::int64_t cellCoord(const scalar c) const;
+    static std::int64_t cellCoord(const scalar c, const scalar h);
     static std::uint64_t key(std::int64_t i, std::int64_t j, std::int64_t k);
+
+    //- True if (x, r) overlaps a sphere of the lists (own or finer) of
+    //  level l's cells within range of x
+    bool overlapsOn
+    (
+        const label l,
+        const bool finer,
+        const scalar range,
+        const vector& x,
+        const scalar r
+    ) const;
 
 public:
 
-    //- Construct with cell edge h [m] (> 0)
+    //- Construct with the coarsest cell edge h [m] (> 0)
     explicit placementGrid(const scalar h);
 
     //- Add a sphere
@@ -59,6 +105,9 @@ public:
     bool overlaps(const vector& x, const scalar r) const;
 
     label size() const { return label(x_.size()); }
+
+    //- Levels in use
+    label nLevels() const { return label(levels_.size()); }
 };
 
 } // End namespace dem

@@ -34,7 +34,9 @@ Foam::dem::planeWall::planeWall
 
 Foam::boundBox Foam::dem::planeWall::bounds() const
 {
-    return boundBox(point::uniform(-GREAT), point::uniform(GREAT));
+    // An infinite plane: the box of all space (no caller adds it to a
+    // finite box; VGREAT keeps it clear of every coordinate in use)
+    return boundBox(point::uniform(-VGREAT), point::uniform(VGREAT));
 }
 
 

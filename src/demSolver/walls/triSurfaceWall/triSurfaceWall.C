@@ -35,6 +35,15 @@ void Foam::dem::triSurfaceWall::buildTopology()
 }
 
 
+Foam::scalar Foam::dem::triSurfaceWall::nBins(const scalar h) const
+{
+    const vector span = bb_.span() + vector::uniform(SMALL);
+    scalar n = 1;
+    for (direction d = 0; d < 3; ++d) n *= max(scalar(1), std::ceil(span[d]/h));
+    return n;
+}
+
+
 void Foam::dem::triSurfaceWall::buildGrid(const scalar binSize)
 {
     scalar meanSize = 0;
@@ -49,7 +58,7 @@ void Foam::dem::triSurfaceWall::buildGrid(const scalar binSize)
 
     const vector span = bb_.span() + vector::uniform(SMALL);
     h_ = binSize > 0 ? binSize : max(meanSize, SMALL);
-    h_ = max(h_, std::cbrt(span.x()*span.y()*span.z()/1e6));
+    while (nBins(h_) > maxBins_) h_ *= 1.25;
     for (label d = 0; d < 3; ++d)
     {
         nCells_[d] = max(1, label(std::ceil(span[d]/h_)));
@@ -105,6 +114,7 @@ Foam::dem::triSurfaceWall::triSurfaceWall
     h_(0),
     stampValue_(0),
     binSize_(0),
+    maxBins_(1e6),
     searchRange_(0)
 {
     fileName file(dict.get<fileName>("file"));
@@ -136,6 +146,16 @@ Foam::dem::triSurfaceWall::triSurfaceWall
     bb_ = boundBox(pts);
     buildTopology();
     binSize_ = readScalarInRangeOrDefault(dict, "binSize", 0, 0, unbounded);
+    // At most 1e9: the cell starts are labels (4 GB of them at 1e9)
+    maxBins_ = readScalarInRangeOrDefault(dict, "maxBins", 1e6, 1, 1e9);
+    if (binSize_ > 0 && nBins(binSize_) > maxBins_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Wall " << name << ": binSize " << binSize_ << " m needs "
+            << nBins(binSize_) << " search cells over the surface's "
+            << "bounding box " << bb_ << ", more than maxBins " << maxBins_
+            << exit(FatalIOError);
+    }
     buildGrid(binSize_);
     Info<< "DEM wall " << name << ": " << file.name() << ", " << tris_.size()
         << " triangles, " << nEdges_ << " edges, " << points_.size()

@@ -22,14 +22,17 @@ Description
 
     Triangles are binned in a uniform grid for the candidate search, with
     cells of twice the largest search range the cloud asks for (particle
-    radius plus skin), enlarged where needed to keep the grid below 1e6
-    cells, or of binSize when given.
+    radius plus skin), enlarged where needed to keep the grid within
+    maxBins cells (memory: one label per cell over the surface's bounding
+    box, whatever the particles), or of binSize when given (an error if
+    that needs more than maxBins cells).
 
 Usage
     \table
         Property | Description                          | Required | Default
         file     | surface file in constant/triSurface  | yes      |
         binSize  | search-grid cell size [m]             | no       | auto
+        maxBins  | most search-grid cells, 1 to 1e9      | no       | 1e6
     \endtable
     (plus the entries of wall).
     \verbatim
@@ -69,10 +72,14 @@ class triSurfaceWall
     mutable std::vector<label> stamp_;
     mutable label stampValue_;
     scalar binSize_;
+    scalar maxBins_;
     scalar searchRange_;
 
     void buildTopology();
     void buildGrid(const scalar binSize);
+
+    //- Search-grid cells over the bounding box with cells of edge h
+    scalar nBins(const scalar h) const;
     label cellIndex(const label i, const label j, const label k) const
     {
         return i + nCells_[0]*(j + nCells_[1]*k);

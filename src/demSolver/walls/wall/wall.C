@@ -1,5 +1,6 @@
 #include "wall.H"
 #include "materialTable.H"
+#include "demDictRead.H"
 
 namespace Foam
 {
@@ -20,8 +21,14 @@ Foam::dem::wall::wall
     name_(name),
     material_(materials.index(dict.get<word>("material"), dict)),
     velocity_(dict.getOrDefault<vector>("velocity", Zero)),
-    activeFrom_(dict.getOrDefault<scalar>("activeFrom", -GREAT)),
-    activeUntil_(dict.getOrDefault<scalar>("activeUntil", GREAT)),
+    activeFrom_
+    (
+        readScalarInRangeOrDefault(dict, "activeFrom", -unbounded, -unbounded, unbounded)
+    ),
+    activeUntil_
+    (
+        readScalarInRangeOrDefault(dict, "activeUntil", unbounded, -unbounded, unbounded)
+    ),
     displacement_(Zero)
 {
     if (activeUntil_ <= activeFrom_)
