@@ -11,7 +11,7 @@ Description
     and per CPU second), bytes per particle, listed pairs and contacts per
     particle, the CPU split (pairs, walls, lists, integration and the
     rest) and the settings, as one line of key=value a script can read
-    ("demBench-result ...").
+    ("demBench-result ..."; startMeanSpeed below 1e-3 m/s: a bed at rest).
 
     Physics (comparable with other codes): linear spring-dashpot with
     tangential history, kn = 250 N/m, kt = 2/7 kn, e = 0.5, friction 0.5,
@@ -26,8 +26,11 @@ Description
       polyR      R = 10, 20, 50: d uniform over [2 mm/R, 2 mm] by number
                  (-basis number) or by volume (-basis volume), 5e4 beads
                  placed at the highest solids fraction random placement
-                 reaches (0.45 by number) in a box of footprint
-                 min(3 cm, settled height) and settled (limit -settleSteps)
+                 reaches (0.45 by number, 0.4 by volume) in a box of
+                 footprint min(3 cm, settled height) and settled (at the
+                 time step of the smallest pair this takes of the order of
+                 1e6 steps: a bed cut short by -settleSteps is not at
+                 rest, and its startMeanSpeed says so)
       hopper     15540 beads of 0.68 mm poured into the 6 cm hopper STL of
                  hopperMonodisperse (the gate plane at z = 0 closed), at
                  rest
@@ -279,7 +282,7 @@ int main(int argc, char* argv[])
     argList::addOption("basis", "word", "number (default) or volume: poly size distribution");
     argList::addOption("n", "N", "particles (1e5 mono, 5e4 poly, 15540 hopper)");
     argList::addOption("steps", "S", "timed steps (1000; 20000 discharge)");
-    argList::addOption("settleSteps", "S", "most settling steps (1e6; 20000 poly)");
+    argList::addOption("settleSteps", "S", "most settling steps (1e8)");
     argList::addOption("packing", "file", "time the particles of this checkpoint");
     argList::addOption("box", "L", "box footprint for -packing [m] (0.03)");
     argList::addOption("surface", "file", "hopper STL (constant/triSurface/hopper.stl)");
@@ -310,10 +313,7 @@ int main(int argc, char* argv[])
     (
         "n", poly ? 50000 : (hopper ? 15540 : 100000)
     );
-    const label settleSteps = args.getOrDefault<label>
-    (
-        "settleSteps", poly ? 20000 : 1000000
-    );
+    const label settleSteps = args.getOrDefault<label>("settleSteps", 100000000);
     const fileName stl = args.getOrDefault<fileName>
     (
         "surface", "constant/triSurface/hopper.stl"
@@ -446,6 +446,7 @@ int main(int argc, char* argv[])
     const dictionary packDict(IStringStream("file \"" + packing + "\";")());
     const label n0 = demCheckpoint::addPacking(packDict, cloud);
     dem::particleStore& p = cloud.particles();
+    const scalar startSpeed = meanSpeed(p);
     scalar dMin = p.d()[0], dMax = p.d()[0];
     for (label i = 0; i < n0; ++i)
     {
@@ -480,7 +481,8 @@ int main(int argc, char* argv[])
     const scalar contactsPer = 2.0*nPairContacts(cloud)/nNow;
     const scalar wallPer = scalar(cloud.nWallHistories())/nNow;
 
-    Info<< "demBench: bed " << bed << (poly ? " by " + basis : word())
+    Info<< "demBench: bed " << bed
+        << (poly ? std::string(" by ") + basis : std::string()).c_str()
         << ", " << n0 << " particles (" << p.nOwned() << " at the end), "
         << steps << " steps, dt " << cloud.deltaT() << " s, d "
         << dMin << " - " << dMax << " m, skin " << cloud.search().skin()
@@ -506,6 +508,7 @@ int main(int argc, char* argv[])
         << " dt=" << cloud.deltaT() << " skin=" << cloud.search().skin()
         << " dMin=" << dMin << " dMax=" << dMax
         << " levels=" << cloud.search().nLevels()
+        << " startMeanSpeed=" << startSpeed
         << " particleStepsPerCpuSecond=" << scalar(particleSteps)/cpu
         << " particleStepsPerWallSecond=" << scalar(particleSteps)/wall
         << " cpuSeconds=" << cpu << " wallSeconds=" << wall
