@@ -165,3 +165,40 @@ TEST(triangulatedWall, rollingAcrossSharedEdgesKeepsHistory)
     EXPECT_LT(err, 1e-12);
     rmDir(dir);
 }
+
+
+// The search grid of a triangulated wall stays within maxBins: a binSize
+// needing more stops naming both; the automatic size grows to fit, and a
+// coarse grid finds the same contact
+TEST(triangulatedWall, searchGridWithinMaxBins)
+{
+    const fileName dir = writeSquareStl(0.01);
+    const std::string square =
+        " walls { square { type triSurface; file \"square.stl\";"
+        " material steel; ";
+    std::string msg;
+    try
+    {
+        // 2 cm / 1e-5 m: 2000 x 2000 cells
+        makeCloud
+        (
+            materials("linearSpringDashpot", 0.5, 0.3)
+          + square + "binSize 1e-5; } }",
+            Zero, dir
+        );
+    }
+    catch (const Foam::error& err)
+    {
+        msg = err.message();
+    }
+    EXPECT_NE(msg.find("maxBins"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("binSize"), std::string::npos) << msg;
+
+    const double ref = restingForce(floorWall, dir, 0.003, 0.001);
+    EXPECT_NEAR
+    (
+        restingForce(square + "maxBins 4; } }", dir, 0.003, 0.001),
+        ref, 1e-9*ref
+    );
+    rmDir(dir);
+}
