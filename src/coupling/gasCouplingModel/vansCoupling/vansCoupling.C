@@ -66,6 +66,10 @@ Foam::vansCoupling::vansCoupling
         << drag_->type() << ", alphaMin " << drag_->alphaMin()
         << (twoWay ? "" : "; one-way: the gas does not feel the particles")
         << endl;
+    // The gas fraction of the particles present at the start (an initial
+    // packing, a restart) is the old-time value of the first step's
+    // ddt(alpha): the gas is not pushed out by particles already there
+    updateVoidFraction();
 }
 
 
