@@ -116,7 +116,15 @@ void Foam::vansCoupling::interpolateToParticles()
     const label n = p.nOwned();
     const label* cell = particleLocator::cellField(p).data();
     const volVectorField gradP(gas_.rho()*fvc::grad(gas_.p()));
-    const vectorField& U = gas_.U().primitiveField();
+    // The interstitial velocity of the superficial fluxes: at a jump of the
+    // drag (a bed's edge) the cell-centred U of the pressure-velocity
+    // coupling is off by tens of per cent, the fluxes conserve the flow
+    const volVectorField Uflux
+    (
+        fvc::reconstruct(fvc::interpolate(gas_.alpha())*gas_.phi())
+       /gas_.alpha()
+    );
+    const vectorField& U = Uflux.primitiveField();
     const scalarField& alpha = gas_.alpha().primitiveField();
     for (label i = 0; i < n; ++i)
     {

@@ -15,7 +15,9 @@ Description
       2. gas -> particles: the gas velocity, gas fraction and pressure
          gradient in the particle's cell, and the particle's size relative
          to the local Sauter mean, into particle fields, frozen over the
-         step (gasParticleForce);
+         step (gasParticleForce); the velocity is that of the fluxes,
+         reconstruct(alpha_f phi)/alpha, not the cell-centred U, which
+         next to a jump of the drag (a bed's edge) is tens of per cent off;
       3. the DEM sub-cycles whole steps to the end of the fluid step; the
          gas force (drag law + the formulation's pressure force) acts
          inside the integrator with the current particle velocity;
