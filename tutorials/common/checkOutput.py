@@ -4,6 +4,8 @@
 - vtkOpenFOAMReader (the reader ParaView's built-in OpenFOAM reader uses)
   on the latest written time: the lagrangian cloud has as many particles as
   the positions file and carries the fields d and U;
+- a coupled case (alpha written): the same reader's internal mesh carries
+  the gas fields p, U and alpha on every cell;
 - vtkXMLPolyDataReader on every .vtp of VTK/<cloud>.pvd, checked against
   the .pvd's list (times ascending, files present, same count as the
   lagrangian cloud at the latest time).
@@ -83,6 +85,17 @@ def main():
         vtk.vtkStreamingDemandDrivenPipeline.UPDATE_TIME_STEP(), t)
     r.Update()
     block = lagrangian_block(r.GetOutput(), cloud)
+    gas = None
+    if os.path.isfile(os.path.join(case, tname, "alpha")):
+        gas = lagrangian_block(r.GetOutput(), "internalMesh")
+        if gas is None:
+            fail("vtkOpenFOAMReader found no internalMesh at t = " + tname)
+        for field in ("p", "U", "alpha"):
+            if gas.GetCellData().GetArray(field) is None:
+                fail("vtkOpenFOAMReader: no gas field %s at t = %s"
+                     % (field, tname))
+        print("checkOutput.py: t = %s: gas fields p, U, alpha on %d cells "
+              "read by vtkOpenFOAMReader" % (tname, gas.GetNumberOfCells()))
     os.remove(foam)
     if block is None:
         fail("vtkOpenFOAMReader found no lagrangian block %s at t = %s"
