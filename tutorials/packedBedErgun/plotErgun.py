@@ -15,7 +15,6 @@ exceeds 5 %)
 import os
 import re
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__))))
 
 rhoG, nu, g, d = 1.2, 1.5e-5, 9.81, 1e-3
 mu = rhoG*nu
