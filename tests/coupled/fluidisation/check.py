@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Fluidisation check: the bed pressure drop (probes below and above the
+bed, kinematic p times rho, the gas's hydrostatic part removed) against
+the superficial velocity of the inlet ramp. The plateau (the mean over
+the hold at the ramp's end velocity, 1.7 Umf of Wen-Yu, from 0.08 s after
+the ramp: after the start-up transient of the bed breaking loose, over
+several bubble or slug cycles) equals the bed's buoyant weight over the column area within 5 %; the packed-bed branch (U0 <= 0.6 Umf of Wen-Yu) is fitted
+with dp = a U0 + b U0^2 (Ergun's form), and its intersection with the
+plateau, the measured minimum fluidisation velocity, is within 10 % of
+Wen & Yu's Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7. Exit 1 on failure."""
+import math
+import re
+import sys
+sys.path.insert(0, sys.argv[2] if len(sys.argv) > 2 else ".")
+from foamFields import latestTime, readField
+
+case = sys.argv[1]
+rhoG, nu, g, d, rhoP = 1.2, 1.5e-5, 9.81, 1e-3, 2500.0
+mu = rhoG*nu
+area = 0.012*0.012
+z0, z1 = 0.0015, 0.0885                      # probe heights, controlDict
+# The inlet of 0/U: (0 (0 0 0)) (tRamp (0 0 URamp)) (tEnd (0 0 URamp))
+with open(f"{case}/0/U") as f:
+    ramp = re.search(r"table\s*\(\s*\(0 \(0 0 0\)\)\s*\(([0-9.e-]+) \(0 0 "
+                     r"([0-9.e-]+)\)\)", f.read())
+tRamp, URamp = float(ramp.group(1)), float(ramp.group(2))
+tHold = tRamp + 0.08
+
+samples = []
+with open(f"{case}/postProcessing/pressure/0/p") as f:
+    for line in f:
+        if line.startswith("#") or not line.strip():
+            continue
+        t, p0, p1 = (float(x) for x in line.split()[:3])
+        samples.append((t, URamp*min(t/tRamp, 1),
+                        rhoG*(p0 - p1 - g*(z1 - z0))))
+
+n = len(readField(f"{case}/{latestTime(case)}/lagrangian/demCloud/d"))
+weight = n*rhoP*math.pi*d**3/6*g*(1 - rhoG/rhoP)/area
+Ar = rhoG*(rhoP - rhoG)*g*d**3/mu**2
+UmfWY = (math.sqrt(33.7**2 + 0.0408*Ar) - 33.7)*mu/(rhoG*d)
+
+plateauSamples = [dp for t, U, dp in samples if t >= tHold]
+plateau = sum(plateauSamples)/len(plateauSamples)
+packed = [(U, dp) for t, U, dp in samples if 0 < U <= 0.6*UmfWY]
+# Least squares dp = a U + b U^2
+s11 = sum(U**2 for U, _ in packed)
+s12 = sum(U**3 for U, _ in packed)
+s22 = sum(U**4 for U, _ in packed)
+r1 = sum(U*dp for U, dp in packed)
+r2 = sum(U**2*dp for U, dp in packed)
+det = s11*s22 - s12**2
+a, b = (r1*s22 - r2*s12)/det, (s11*r2 - s12*r1)/det
+Umf = (-a + math.sqrt(a*a + 4*b*plateau))/(2*b) if b > 0 else plateau/a
+errW = plateau/weight - 1
+errU = Umf/UmfWY - 1
+spread = max(plateauSamples) - min(plateauSamples)
+print(f"fluidisation: {len(samples)} samples, ramp {URamp/tRamp:.3g} m/s^2 "
+      f"to {URamp} m/s ({URamp/UmfWY:.2f} Umf of Wen-Yu); "
+      f"packed bed dp = {a:.1f} U + {b:.1f} U^2 [Pa, m/s] from {len(packed)}")
+print(f"fluidisation: plateau {plateau:.1f} Pa over {len(plateauSamples)} "
+      f"samples from {tHold:.3g} s (range {spread:.1f} Pa), buoyant weight over area "
+      f"{weight:.1f} Pa ({n} particles): error {100*errW:+.2f} %")
+print(f"fluidisation: Umf measured {Umf:.4f} m/s, Wen-Yu {UmfWY:.4f} m/s "
+      f"(Ar {Ar:.0f}): error {100*errU:+.2f} %")
+ok = len(plateauSamples) > 20 and len(packed) > 20 and abs(errW) < 0.05 \
+    and abs(errU) < 0.10
+print("fluidisation:", "PASSED" if ok else "FAILED")
+sys.exit(0 if ok else 1)
