@@ -432,7 +432,10 @@ int main(int argc, char* argv[])
     scalar dMeanPacked = 0;
     {
         const demCheckpoint::data d(demCheckpoint::read(packing));
-        for (const double di : d.d) dMeanPacked += di/max(d.size(), 1);
+        for (label i = 0; i < d.size(); ++i)
+        {
+            dMeanPacked += d.particles.d()[i]/d.size();
+        }
     }
     const double rss0 = rssBytes();
     const std::string walls =

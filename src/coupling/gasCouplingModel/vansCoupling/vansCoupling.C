@@ -99,6 +99,10 @@ Foam::vansCoupling::vansCoupling
         << drag_->type() << ", alphaMin " << drag_->alphaMin()
         << (twoWay ? "" : "; one-way: the gas does not feel the particles")
         << endl;
+    // The gas fraction of the particles present at the start (an initial
+    // packing, a restart) is the old-time value of the first step's
+    // ddt(alpha): the gas is not pushed out by particles already there
+    updateVoidFraction();
 }
 
 
@@ -145,8 +149,17 @@ void Foam::vansCoupling::interpolateToParticles()
     dem::particleStore& p = cloud_.particles();
     const label n = p.nOwned();
     const label* cell = particleLocator::cellField(p).data();
+    // The interstitial velocity of the superficial fluxes: at a jump of the
+    // drag (a bed's edge) the cell-centred U of the pressure-velocity
+    // coupling is off by tens of per cent, the fluxes conserve the flow
+    const volVectorField Uflux
+    (
+        "Uflux",
+        fvc::reconstruct(fvc::interpolate(gas_.alpha())*gas_.phi())
+       /gas_.alpha()
+    );
     List<vector> v;
-    interpolation_.interpolate(gas_.U(), p, v);
+    interpolation_.interpolate(Uflux, p, v);
     std::copy(v.begin(), v.end(), gasU_.data());
     interpolation_.interpolateGradient(gas_.p(), p, v);
     const scalar rho = gas_.rho().value();

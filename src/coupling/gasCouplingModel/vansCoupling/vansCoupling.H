@@ -16,7 +16,9 @@ Description
          gradient interpolated to the particle (particleInterpolation:
          cell or cellPoint), and the particle's size relative to its
          cell's Sauter mean, into particle fields, frozen over the step
-         (gasParticleForce);
+         (gasParticleForce); the velocity is that of the fluxes,
+         reconstruct(alpha_f phi)/alpha, not the cell-centred U, which
+         next to a jump of the drag (a bed's edge) is tens of per cent off;
       3. the DEM sub-cycles whole steps to the end of the fluid step; the
          gas force (drag law + the formulation's pressure force) acts
          inside the integrator with the current particle velocity;
