@@ -20,7 +20,7 @@ Foam::autoPtr<Foam::dem::wall> Foam::dem::wall::New
     }
     wordList known({"type", "material", "velocity", "activeFrom", "activeUntil"});
     if (wallType == "plane") known.append(wordList({"point", "normal"}));
-    if (wallType == "triSurface") known.append(wordList({"file", "binSize"}));
+    if (wallType == "triSurface") known.append(wordList({"file", "binSize", "maxBins"}));
     checkKeywords(dict, known);
     return autoPtr<wall>(cstrIter()(name, dict, surfaceDir, materials));
 }
