@@ -19,7 +19,8 @@ Description
          (gasParticleForce); the velocity is that of the fluxes,
          reconstruct(alpha_f phi)/alpha, not the cell-centred U, which
          next to a jump of the drag (a bed's edge) is tens of per cent off;
-      3. the DEM sub-cycles whole steps to the end of the fluid step; the
+      3. the DEM sub-cycles N equal steps to the end of the fluid step, N
+         the fewest within the DEM step's limit (demCloud::subCycle); the
          gas force (drag law + the formulation's pressure force) acts
          inside the integrator with the current particle velocity;
       4. the particles are located and alpha updated again, and (twoWay)
