@@ -212,7 +212,8 @@ void Foam::vansCoupling::exchangeMomentum(const scalar dtFluid)
 Foam::label Foam::vansCoupling::evolve(const scalar tEnd)
 {
     const scalar dtFluid = mesh_.time().deltaTValue();
-    updateVoidFraction();
+    // The particles are located and alpha is set for the state at the
+    // start of the step: by the constructor, then at the end of each step
     interpolateToParticles();
     gas_.storeUstar();
     cloud_.resetForceImpulse();
