@@ -113,13 +113,11 @@ Foam::label Foam::dem::particleStore::addWithId
     }
     for (const auto& f : fields_) f->pushDefault();
     const label i = nOwned_++;
-    const scalar m = density*constant::mathematical::pi*d*d*d/6.0;
     x_->values()[i] = x;
     U_->values()[i] = U;
     omega_->values()[i] = omega;
     d_->values()[i] = d;
-    m_->values()[i] = m;
-    I_->values()[i] = 0.1*m*d*d;
+    setMassAndInertia(i, density);
     phase_->values()[i] = phase;
     id_->values()[i] = id;
     if (id >= nextId_)
@@ -184,13 +182,9 @@ void Foam::dem::particleStore::setMassAndInertia
     const scalarUList& densityOfPhase
 )
 {
-    const scalar pi = constant::mathematical::pi;
     for (label i = 0; i < size(); ++i)
     {
-        const scalar d = d_->values()[i];
-        const scalar m = densityOfPhase[phase_->values()[i]]*pi*d*d*d/6.0;
-        m_->values()[i] = m;
-        I_->values()[i] = 0.1*m*d*d;
+        setMassAndInertia(i, densityOfPhase[phase_->values()[i]]);
     }
 }
 

@@ -35,6 +35,7 @@ SourceFiles
 #include "vector.H"
 #include "labelList.H"
 #include "scalarList.H"
+#include "mathematicalConstants.H"
 #include <vector>
 #include <cstdint>
 #include <memory>
@@ -79,6 +80,15 @@ private:
 
     //- Stride between ids of different processors
     idType idStride_;
+
+    //- Mass rho pi d^3/6 and inertia m d^2/10 of particle i from its d
+    void setMassAndInertia(const label i, const scalar density)
+    {
+        const scalar d = d_->values()[i];
+        const scalar m = density*constant::mathematical::pi*d*d*d/6.0;
+        m_->values()[i] = m;
+        I_->values()[i] = 0.1*m*d*d;
+    }
 
 public:
 
