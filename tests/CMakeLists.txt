@@ -66,3 +66,15 @@ foreach(dir ${coupledDirs})
         set_tests_properties(coupled.${name} PROPERTIES TIMEOUT 900)
     endif()
 endforeach()
+
+# Parallel cases (mpirun --oversubscribe, 1, 2 and 4 processors), each run
+# and checked by its own scripts
+file(GLOB parallelDirs LIST_DIRECTORIES true "${DPMFOAM_DIR}/tests/parallel/*")
+foreach(dir ${parallelDirs})
+    if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/check.py")
+        get_filename_component(name "${dir}" NAME)
+        add_test(NAME parallel.${name}
+            COMMAND "${DPMFOAM_DIR}/tests/parallel/runCase" "${name}")
+        set_tests_properties(parallel.${name} PROPERTIES TIMEOUT 1200)
+    endif()
+endforeach()

@@ -14,6 +14,10 @@ Description
 
 Usage
     dpmHopperFoam [-case dir] [-parallel]
+
+    In parallel (decomposePar, then mpirun -np N dpmHopperFoam -parallel)
+    each processor owns the particles in its part of the mesh; see
+    doc/parallel.md.
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -36,14 +40,6 @@ int main(int argc, char *argv[])
         "DEM solver for granular and gas-solid flows (hopper discharge)"
     );
     #include "setRootCase.H"
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "The DEM cloud is not yet decomposed across processors: "
-            << "run dpmHopperFoam in serial (particles carry global ids and "
-            << "the engine has ghost storage for the coming decomposition)"
-            << exit(FatalError);
-    }
     #include "createTime.H"
 
     // Exact restart from the latest complete (or the start time's) checkpoint
@@ -71,6 +67,10 @@ int main(int argc, char *argv[])
         )
     );
     sigFpe::set();
+    // In parallel the master reads the file and sends it: every processor
+    // names it by its file (the checks read the file's text)
+    static_cast<dictionary&>(demProperties).name() =
+        runTime.globalPath()/runTime.constant()/"demProperties";
     demCaseFunctions::check(demProperties);
     uniformDimensionedVectorField g
     (
@@ -79,7 +79,8 @@ int main(int argc, char *argv[])
 
     dem::demCloud cloud
     (
-        demProperties, g.value(), runTime.constantPath()/"triSurface"
+        demProperties, g.value(),
+        runTime.globalPath()/runTime.constant()/"triSurface"
     );
     demCaseFunctions caseFunctions
     (

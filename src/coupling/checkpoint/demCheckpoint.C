@@ -1,4 +1,6 @@
 #include "demCheckpoint.H"
+#include "PstreamReduceOps.H"
+#include "byteExchange.H"
 #include "h5Io.H"
 #include "OStringStream.H"
 #include "IStringStream.H"
@@ -181,6 +183,75 @@ Foam::fileName Foam::demCheckpoint::fileFor
 }
 
 
+void Foam::demCheckpoint::gatherState
+(
+    const dem::particleStore& p,
+    dem::demCloud::engineState& s,
+    dem::particleStore& all
+)
+{
+    using namespace dem;
+    const unsigned flags = fieldFlag::restart;
+    std::vector<char> buf;
+    byteExchange::append(buf, p.nOwned());
+    for (label i = 0; i < p.nOwned(); ++i) p.pack(i, flags, buf);
+    byteExchange::append(buf, label(s.pairXi.size()));
+    for (size_t k = 0; k < s.pairXi.size(); ++k)
+    {
+        byteExchange::append(buf, s.pairIds[2*k]);
+        byteExchange::append(buf, s.pairIds[2*k + 1]);
+        byteExchange::append(buf, s.pairXi[k]);
+    }
+    byteExchange::append(buf, label(s.wallXi.size()));
+    for (size_t k = 0; k < s.wallXi.size(); ++k)
+    {
+        byteExchange::append(buf, s.wallIds[k]);
+        byteExchange::append(buf, s.wallIndex[k]);
+        byteExchange::append(buf, s.wallFeature[k]);
+        byteExchange::append(buf, s.wallXi[k]);
+    }
+    std::vector<std::vector<char>> out(Pstream::nProcs());
+    out[Pstream::masterNo()] = buf;
+    const std::vector<std::vector<char>> in(byteExchange::exchange(out));
+    if (!Pstream::master()) return;
+
+    for (const auto& f : p.fields())
+    {
+        if (f->info().has(flags) && !all.findField(f->name())) all.addField(f->info());
+    }
+    s.pairIds.clear();
+    s.pairXi.clear();
+    s.wallIds.clear();
+    s.wallIndex.clear();
+    s.wallFeature.clear();
+    s.wallXi.clear();
+    for (const std::vector<char>& b : in)
+    {
+        const char* pos = b.data();
+        const label n = byteExchange::take<label>(pos);
+        const label i0 = all.nOwned();
+        all.resizeOwned(i0 + n);
+        for (label i = i0; i < i0 + n; ++i) all.unpackInto(i, flags, pos);
+        const label nPair = byteExchange::take<label>(pos);
+        for (label k = 0; k < nPair; ++k)
+        {
+            s.pairIds.push_back(byteExchange::take<particleStore::idType>(pos));
+            s.pairIds.push_back(byteExchange::take<particleStore::idType>(pos));
+            s.pairXi.push_back(byteExchange::take<vector>(pos));
+        }
+        const label nWall = byteExchange::take<label>(pos);
+        for (label k = 0; k < nWall; ++k)
+        {
+            s.wallIds.push_back(byteExchange::take<particleStore::idType>(pos));
+            s.wallIndex.push_back(byteExchange::take<label>(pos));
+            s.wallFeature.push_back(byteExchange::take<label>(pos));
+            s.wallXi.push_back(byteExchange::take<vector>(pos));
+        }
+    }
+    all.setNextId(p.nextId());
+}
+
+
 void Foam::demCheckpoint::write
 (
     const fileName& file,
@@ -193,8 +264,17 @@ void Foam::demCheckpoint::write
 )
 {
     cloud.prepareCheckpoint();
-    const dem::demCloud::engineState s = cloud.checkpointState();
-    const dem::particleStore& p = cloud.particles();
+    dem::demCloud::engineState s = cloud.checkpointState();
+    dem::particleStore gathered;
+    if (Pstream::parRun())
+    {
+        // One file: the master writes every processor's particles and
+        // contact histories (processor order)
+        gatherState(cloud.particles(), s, gathered);
+        if (!Pstream::master()) return;
+    }
+    const dem::particleStore& p =
+        Pstream::parRun() ? gathered : cloud.particles();
     const dem::materialTable& mats = cloud.materials();
     const label n = p.nOwned();
 
@@ -697,9 +777,22 @@ void Foam::demCheckpoint::addParticles(const data& d, dem::demCloud& cloud)
             << "Restart from " << d.file << " into a cloud that already has "
             << p.size() << " particles" << exit(FatalError);
     }
+    // Every processor reads the file and keeps the particles in its
+    // subdomain (a checkpoint restarts on any number of processors)
+    const labelList own
+    (
+        cloud.owners(UList<point>(const_cast<point*>(d.particles.x()), d.size()))
+    );
     for (label i = 0; i < d.size(); ++i)
     {
-        p.addFrom(d.particles, i);
+        if
+        (
+            own[i] == Pstream::myProcNo()
+         || (own[i] < 0 && Pstream::master())
+        )
+        {
+            p.addFrom(d.particles, i);
+        }
     }
     p.setMassAndInertia(cloud.materials().densities());
     p.setNextId(d.nextId);
@@ -714,7 +807,7 @@ void Foam::demCheckpoint::restore
     dem::massLedger* ledger
 )
 {
-    if (cloud.particles().nOwned() != d.size())
+    if (returnReduce(cloud.particles().nOwned(), sumOp<label>()) != d.size())
     {
         FatalErrorInFunction
             << "Restore from " << d.file << ": the cloud has "
@@ -782,6 +875,7 @@ void Foam::demCheckpoint::restore
     {
         ledger->setState(d.nInserted, d.nRemoved, d.mInserted, d.mRemoved, d.events);
         ledger->setLost(d.nLost, d.mLost);
+        ledger->markSynced();
     }
 }
 
@@ -852,15 +946,23 @@ Foam::label Foam::demCheckpoint::addPacking
                 << exit(FatalIOError);
         }
     }
-    label nAdded = 0;
+    DynamicList<point> x;
+    DynamicList<vector> U, omega;
+    DynamicList<scalar> dia;
+    DynamicList<label> phase;
     for (label i = 0; i < d.size(); ++i)
     {
         const dem::particleStore& q = d.particles;
         const label ph = map[q.phase()[i]];
         if (ph < 0) continue;
-        cloud.addParticle(q.x()[i] + offset, q.U()[i], q.d()[i], ph, q.omega()[i]);
-        ++nAdded;
+        x.append(q.x()[i] + offset);
+        U.append(q.U()[i]);
+        omega.append(q.omega()[i]);
+        dia.append(q.d()[i]);
+        phase.append(ph);
     }
+    const label nAdded = x.size();
+    cloud.addParticles(x, U, dia, phase, omega);
     Info<< "initialPacking: " << nAdded << " particles from " << file
         << " (t = " << d.engine.time << " s)" << endl;
     return nAdded;
@@ -869,9 +971,13 @@ Foam::label Foam::demCheckpoint::addPacking
 
 Foam::fileName Foam::demCheckpoint::selectStart(Time& runTime)
 {
-    const fileName dir = runTime.path()/"checkpoints";
+    const fileName dir = runTime.globalPath()/"checkpoints";
     if (!isDir(dir)) return fileName::null;
-    for (const fileName& f : removeStaleTmp(dir))
+    for
+    (
+        const fileName& f
+      : Pstream::master() ? removeStaleTmp(dir) : std::vector<fileName>()
+    )
     {
         Info<< "Removed " << f.name() << ", a checkpoint an interrupted "
             << "write left incomplete" << endl;

@@ -104,7 +104,17 @@ public:
     //- checkpoints/demState_<timeName>.h5 under dir
     static fileName fileFor(const fileName& dir, const word& timeName);
 
-    //- Write the cloud (calls cloud.prepareCheckpoint()) atomically
+    //- Gather every processor's particles (restart fields) and contact
+    //- histories on the master: all and s there (collective)
+    static void gatherState
+    (
+        const dem::particleStore& p,
+        dem::demCloud::engineState& s,
+        dem::particleStore& all
+    );
+
+    //- Write the cloud (calls cloud.prepareCheckpoint()) atomically; in
+    //- parallel the master writes every processor's particles (collective)
     static void write
     (
         const fileName& file,

@@ -10,6 +10,8 @@
 #include "domainGuard.H"
 #include "demDictRead.H"
 #include "IFstream.H"
+#include "PstreamReduceOps.H"
+#include "ListListOps.H"
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -257,7 +259,13 @@ Foam::demCaseFunctions::demCaseFunctions
         }
         if (writeCheckpoints_)
         {
-            demCheckpoint::checkDirectory(mesh.time().path()/"checkpoints");
+            if (Pstream::master())
+            {
+                demCheckpoint::checkDirectory
+                (
+                    mesh.time().globalPath()/"checkpoints"
+                );
+            }
         }
     }
     if (outputDict_.getOrDefault<bool>("writeVTK", true))
@@ -272,6 +280,12 @@ Foam::demCaseFunctions::demCaseFunctions
     }
     cloud_.setTime(mesh.time().value(), 0);
     const Time& runTime = mesh.time();
+    if (Pstream::parRun())
+    {
+        // Particles belong to the processor of their cell
+        domain_.reset(new meshProcessorDomain(locator_));
+        cloud_.setDomain(domain_());
+    }
     // Mesh patches named in demProperties, checked before any DEM step
     dictionary resolved(meshPatchResolver(mesh).resolve(demDict));
     if (!resolved.found("domain"))
@@ -307,7 +321,8 @@ Foam::demCaseFunctions::demCaseFunctions
         cloud_.setTime(d.engine.time, d.engine.step);
         ledger_ = dem::insertionManager::addFunctions
         (
-            cloud_, resolved, runTime.path(), runTime.path()/"postProcessing"
+            cloud_, resolved, runTime.globalPath(),
+            runTime.globalPath()/"postProcessing"
         );
         demCheckpoint::restore(d, cloud_, ledger_.get());
         guardMesh();
@@ -321,9 +336,11 @@ Foam::demCaseFunctions::demCaseFunctions
     {
         demCheckpoint::addPacking(demDict.subDict("initialPacking"), cloud_);
     }
+    cloud_.syncIds();
     ledger_ = dem::insertionManager::addFunctions
     (
-        cloud_, resolved, runTime.path(), runTime.path()/"postProcessing"
+        cloud_, resolved, runTime.globalPath(),
+            runTime.globalPath()/"postProcessing"
     );
     guardMesh();
     if (restarted)
@@ -351,8 +368,9 @@ void Foam::demCaseFunctions::writeCheckpoint()
     const Time& runTime = mesh_.time();
     const fileName file = demCheckpoint::fileFor
     (
-        runTime.path()/"checkpoints", runTime.timeName()
+        runTime.globalPath()/"checkpoints", runTime.timeName()
     );
+    ledger_->sync();
     demCheckpoint::write
     (
         file, cloud_, ledger_.get(), demDict_, runTime.value(),
@@ -361,8 +379,9 @@ void Foam::demCaseFunctions::writeCheckpoint()
     lastCheckpointWall_ = runTime.elapsedClockTime();
     complete_.insert(file);
     Info<< "Wrote checkpoint " << file.name() << " ("
-        << cloud_.particles().nOwned() << " particles) in "
-        << 1e3*clock.timeIncrement() << " ms" << endl;
+        << returnReduce(cloud_.particles().nOwned(), sumOp<label>())
+        << " particles) in " << 1e3*clock.timeIncrement() << " ms" << endl;
+    if (!Pstream::master()) return;
     const std::vector<fileName> deleted = demCheckpoint::purge
     (
         file.path(), keep_, runTime.value(), restartFile_, complete_
@@ -426,13 +445,48 @@ void Foam::demCaseFunctions::removeLost()
     dem::domainGuard* guard = dem::domainGuard::find(cloud_);
     if (!guard) return;
     dem::particleStore& p = cloud_.particles();
-    if (locator_.locate(p) == 0) return;
+    const label nOutside = locator_.locate(p);
+    if (returnReduce(nOutside, sumOp<label>()) == 0) return;
     // The cell field follows the particles; outside(i) is evaluated before
     // any particle at index <= i moves
     const label* cells = particleLocator::cellField(p).data();
+    std::vector<bool> lost(p.nOwned(), false);
+    DynamicList<label> outside;
+    DynamicList<point> x;
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        if (cells[i] < 0)
+        {
+            outside.append(i);
+            x.append(p.x()[i]);
+        }
+    }
+    if (Pstream::parRun())
+    {
+        // Outside this processor's mesh is lost only if outside every
+        // processor's (else it migrates at the next list build)
+        List<List<point>> all(Pstream::nProcs());
+        all[Pstream::myProcNo()] = x;
+        Pstream::gatherList(all);
+        Pstream::scatterList(all);
+        label offset = 0;
+        for (label q = 0; q < Pstream::myProcNo(); ++q) offset += all[q].size();
+        const labelList own
+        (
+            cloud_.owners
+            (
+                ListListOps::combine<List<point>>(all, accessOp<List<point>>())
+            )
+        );
+        forAll(outside, k) lost[outside[k]] = own[offset + k] < 0;
+    }
+    else
+    {
+        for (const label i : outside) lost[i] = true;
+    }
     guard->removeLost
     (
-        cloud_, [cells](label i) { return cells[i] < 0; }, "the mesh"
+        cloud_, [&lost](label i) { return bool(lost[i]); }, "the mesh"
     );
 }
 
@@ -541,6 +595,7 @@ bool Foam::demCaseFunctions::readRestart()
 void Foam::demCaseFunctions::report(Ostream& os) const
 {
     if (!ledger_) return;
+    ledger_->sync();
     const dem::materialTable& mats = cloud_.materials();
     os  << "    mass [kg] inserted/discharged:";
     for (label ph = 0; ph < mats.nPhases(); ++ph)
@@ -583,8 +638,10 @@ void Foam::demCaseFunctions::write()
     {
         writeCheckpoint();
     }
-    Info<< "Wrote cloud " << cloudName_ << ": " << p.nOwned() << " particles ("
-        << nOutside << " outside the mesh); locate " << 1e3*tLocate
+    Info<< "Wrote cloud " << cloudName_ << ": "
+        << returnReduce(p.nOwned(), sumOp<label>()) << " particles ("
+        << returnReduce(nOutside, sumOp<label>())
+        << " outside the mesh); locate " << 1e3*tLocate
         << " ms, lagrangian " << 1e3*tLag << " ms, VTK " << 1e3*tVtk
         << " ms" << endl;
 }

@@ -67,6 +67,7 @@ SourceFiles
 #include "demCloud.H"
 #include "fvMesh.H"
 #include "particleLocator.H"
+#include "meshProcessorDomain.H"
 #include "lagrangianCloudWriter.H"
 #include "vtkCloudWriter.H"
 #include "autoPtr.H"
@@ -84,6 +85,8 @@ class demCaseFunctions
     const dictionary outputDict_;
     const word cloudName_;
     particleLocator locator_;
+    //- This processor's subdomain (parallel runs)
+    autoPtr<meshProcessorDomain> domain_;
     lagrangianCloudWriter lagWriter_;
     autoPtr<vtkCloudWriter> vtkWriter_;
     std::shared_ptr<dem::massLedger> ledger_;

@@ -1,3 +1,4 @@
+#include "IOdictionary.H"
 #include "lagrangianCloudWriter.H"
 #include "IOField.H"
 #include "cloud.H"
@@ -92,6 +93,29 @@ Foam::fileName Foam::lagrangianCloudWriter::write
     }
 
     cloudPositions(io("positions"), p.x(), posCell.cdata(), n).write();
+
+    // The cloud's uniform properties, as Cloud<> writes them: the geometry
+    // tells OpenFOAM's readers (reconstructPar, the Cloud classes) to read
+    // the legacy positions file
+    {
+        IOdictionary props
+        (
+            IOobject
+            (
+                "cloudProperties", timeName, "uniform"/local, mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            )
+        );
+        props.add("geometry", word("positions"));
+        dictionary count;
+        count.add("particleCount", n);
+        props.add(word("processor" + Foam::name(Pstream::myProcNo())), count);
+        props.regIOobject::writeObject
+        (
+            IOstream::ASCII, IOstream::currentVersion,
+            IOstream::UNCOMPRESSED, true
+        );
+    }
 
     // Every field declared for output, then the derived speed
     for (const dem::particleFieldBase* f : p.fields(dem::fieldFlag::output))

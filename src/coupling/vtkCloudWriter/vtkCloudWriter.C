@@ -126,6 +126,59 @@ vtkSmartPointer<vtkDataArray> fieldArray
     }
 }
 
+//- The XML type name of a VTK array
+const char* xmlType(vtkDataArray* a)
+{
+    switch (a->GetDataType())
+    {
+        case VTK_DOUBLE: return "Float64";
+        case VTK_FLOAT: return "Float32";
+        case VTK_INT: return "Int32";
+        default: return "Int64";
+    }
+}
+
+
+//- The .pvtp of a parallel write: the pieces of every processor, with the
+//  arrays of poly (every piece has the same)
+void writePvtp
+(
+    const Foam::fileName& file,
+    const std::vector<std::string>& pieces,
+    vtkPolyData* poly
+)
+{
+    const Foam::fileName tmp(file + ".tmp");
+    {
+        std::ofstream os(tmp);
+        os  << "<?xml version=\"1.0\"?>\n"
+            << "<VTKFile type=\"PPolyData\" version=\"1.0\""
+            << " byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+            << "  <PPolyData GhostLevel=\"0\">\n"
+            << "    <PPointData Scalars=\"d\" Vectors=\"U\">\n";
+        vtkPointData* pd = poly->GetPointData();
+        for (int k = 0; k < pd->GetNumberOfArrays(); ++k)
+        {
+            vtkDataArray* a = pd->GetArray(k);
+            os  << "      <PDataArray type=\"" << xmlType(a) << "\" Name=\""
+                << a->GetName() << "\" NumberOfComponents=\""
+                << a->GetNumberOfComponents() << "\"/>\n";
+        }
+        os  << "    </PPointData>\n"
+            << "    <PPoints>\n"
+            << "      <PDataArray type=\"Float64\" Name=\"Points\""
+            << " NumberOfComponents=\"3\"/>\n"
+            << "    </PPoints>\n";
+        for (const std::string& piece : pieces)
+        {
+            os  << "    <Piece Source=\"" << piece << "\"/>\n";
+        }
+        os  << "  </PPolyData>\n"
+            << "</VTKFile>\n";
+    }
+    Foam::mv(tmp, file);
+}
+
 } // End anonymous namespace
 
 
@@ -179,9 +232,22 @@ void Foam::vtkCloudWriter::purge()
     {
         if (e.time < oldest)
         {
-            if (Pstream::master() || Pstream::myProcNo() == e.part)
+            if (Pstream::master())
             {
-                Foam::rm(vtkDir()/e.file);
+                const fileName f(vtkDir()/e.file);
+                if (f.hasExt("pvtp"))
+                {
+                    // And its pieces: <stem>_<processor>.vtp
+                    const std::string stem(f.lessExt().name() + '_');
+                    for (const fileName& piece : readDir(f.path(), fileName::FILE))
+                    {
+                        if (piece.hasExt("vtp") && piece.find(stem) == 0)
+                        {
+                            Foam::rm(f.path()/piece);
+                        }
+                    }
+                }
+                Foam::rm(f);
             }
         }
         else
@@ -285,7 +351,7 @@ Foam::fileName Foam::vtkCloudWriter::collectionFile() const
 Foam::fileName Foam::vtkCloudWriter::write(const dem::particleStore& p)
 {
     const label n = p.nOwned();
-    const label nParts = Pstream::parRun() ? Pstream::nProcs() : 1;
+    const label nParts = Pstream::nProcs();
 
     auto relFile = [&](const label part)
     {
@@ -361,6 +427,23 @@ Foam::fileName Foam::vtkCloudWriter::write(const dem::particleStore& p)
             << exit(FatalError);
     }
 
+    fileName listed(relFile(Pstream::myProcNo()));
+    if (Pstream::parRun())
+    {
+        // One .pvtp per write, its pieces the processors' .vtp
+        const word stem(cloudName_ + '_' + std::to_string(time_.timeIndex()));
+        listed = cloudName_/(stem + ".pvtp");
+        if (Pstream::master())
+        {
+            std::vector<std::string> pieces;
+            for (label part = 0; part < nParts; ++part)
+            {
+                pieces.push_back(relFile(part).name());
+            }
+            writePvtp(vtkDir()/listed, pieces, poly);
+        }
+    }
+
     const scalar t = time_.value();
     entries_.erase
     (
@@ -371,10 +454,7 @@ Foam::fileName Foam::vtkCloudWriter::write(const dem::particleStore& p)
         ),
         entries_.end()
     );
-    for (label part = 0; part < nParts; ++part)
-    {
-        entries_.push_back(entry{t, part, relFile(part)});
-    }
+    entries_.push_back(entry{t, 0, listed});
     purge();
 
     if (Pstream::master())

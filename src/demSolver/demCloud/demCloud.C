@@ -2,6 +2,7 @@
 #include "demDictRead.H"
 #include "mathematicalConstants.H"
 #include "psdModel.H"
+#include "PstreamReduceOps.H"
 
 Foam::dem::demCloud::demCloud
 (
@@ -97,7 +98,7 @@ void Foam::dem::demCloud::addForce(autoPtr<particleForce>&& f)
         impulse_ =
             &particles_.addField<vector>("forceImpulse", "N s", restart | migrate);
         SpTime_ = &particles_.addField<scalar>("forceSpTime", "kg", restart | migrate);
-        Uhalf_ = &particles_.addField<vector>("Uhalf", "m/s", 0);
+        Uhalf_ = &particles_.addField<vector>("Uhalf", "m/s", migrate);
     }
     forces_.append(f.ptr());
     listValid_ = false;
@@ -151,6 +152,10 @@ Foam::scalar Foam::dem::demCloud::collisionTime() const
     for (label i = 0; i < p.nOwned(); ++i)
     {
         dMin[p.phase()[i]] = min(dMin[p.phase()[i]], p.d()[i]);
+    }
+    if (Pstream::parRun())
+    {
+        for (scalar& dm : dMin) Foam::reduce(dm, minOp<scalar>());
     }
     scalar tc = GREAT;
     const scalar pi = constant::mathematical::pi;
@@ -228,6 +233,7 @@ void Foam::dem::demCloud::setTimeStep()
         {
             dMin = min(dMin, particles_.d()[i]);
         }
+        if (Pstream::parRun()) Foam::reduce(dMin, minOp<scalar>());
         search_.setSkin(0.3*dMin);
     }
 }
@@ -249,6 +255,7 @@ Foam::label Foam::dem::demCloud::addParticle
             << abort(FatalError);
     }
     listValid_ = false;
+    if (particles_.size() != particles_.nOwned()) particles_.clearGhosts();
     return particles_.add(x, U, omega, d, phase, materials_.density(phase));
 }
 
@@ -256,7 +263,23 @@ Foam::label Foam::dem::demCloud::addParticle
 void Foam::dem::demCloud::removeParticle(const label i)
 {
     listValid_ = false;
+    if (particles_.size() != particles_.nOwned()) particles_.clearGhosts();
     particles_.remove(i);
+}
+
+
+bool Foam::dem::demCloud::needsRebuild()
+{
+    bool rebuild =
+        !listValid_
+     || displacementBound_ > 0.5*search_.skin()
+     || wallsMovedTooFar();
+    if (parallel())
+    {
+        Foam::reduce(rebuild, orOp<bool>());
+        if (!rebuild) refreshGhosts();
+    }
+    return rebuild;
 }
 
 
@@ -286,12 +309,7 @@ void Foam::dem::demCloud::step()
     if (forces_.empty()) drift(dt); else driftWithForces(dt);
     for (wall& wl : walls_) wl.move(dt);
 
-    if
-    (
-        !listValid_
-     || displacementBound_ > 0.5*search_.skin()
-     || wallsMovedTooFar()
-    )
+    if (needsRebuild())
     {
         rebuildLists();
     }

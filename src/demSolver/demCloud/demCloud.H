@@ -79,7 +79,9 @@ SourceFiles
 #include "neighbourSearch.H"
 #include "cloudFunction.H"
 #include "particleForce.H"
+#include "processorDomain.H"
 #include "PtrList.H"
+#include "Pstream.H"
 #include <unordered_map>
 
 namespace Foam
@@ -226,6 +228,19 @@ private:
     bool profile_ = false;
     cpuTimes cpu_;
 
+    // Parallel (see demCloudParallel.C)
+
+        //- This processor's subdomain (nullptr: serial)
+        const processorDomain* domain_ = nullptr;
+        //- The particle's cell, the hint of domain_->contains()
+        particleField<label>* cell_ = nullptr;
+        //- Owned particles sent as ghosts to each processor
+        std::vector<std::vector<label>> ghostSend_;
+        //- Ghosts from processor q: [ghostFrom_[q], ghostFrom_[q+1])
+        std::vector<label> ghostFrom_;
+        //- Particles received by migration so far
+        label nMigrated_ = 0;
+
     // Private Member Functions
 
         void readWalls(const fileName& surfaceDir);
@@ -244,6 +259,18 @@ private:
         //- Second half kick
         void kick(const scalar dt);
         void kickWithForces(const scalar dt);
+        //- Send the particles that left the subdomain to their new
+        //- processors with the histories of their contacts (pairs: the
+        //- pair histories by ids, completed with the arrivals')
+        void migrateParticles(historyMap& pairs);
+        //- Copy the owned particles within interaction range of another
+        //- subdomain there as ghosts
+        void exchangeGhosts();
+        //- Send the ghosts' positions and velocities again (every step)
+        void refreshGhosts();
+        //- True if the lists must be rebuilt now (the same on every
+        //- processor)
+        bool needsRebuild();
 
 public:
 
@@ -334,6 +361,56 @@ public:
 
         //- Set the time (restart)
         void setTime(const scalar t, const label step) { time_ = t; step_ = step; }
+
+    // Parallel
+
+        //- Decompose the cloud over processors by this domain (the domain
+        //  must outlive the cloud). Without one the run is serial
+        void setDomain(const processorDomain& domain);
+
+        bool parallel() const { return domain_ && Pstream::parRun(); }
+
+        //- The processor owning each point of a list that every processor
+        //- holds alike (collective); -1 for a point in no subdomain
+        labelList owners(const UList<point>& x) const;
+
+        //- Add particles that every processor lists alike (collective):
+        //  each gets the next global id, and only its owner keeps it (a
+        //  particle outside every subdomain goes to the master). So the
+        //  same particles with the same ids appear on any number of
+        //  processors. Returns each one's index here, -1 if elsewhere
+        labelList addParticles
+        (
+            const UList<point>& x,
+            const UList<vector>& U,
+            const UList<scalar>& d,
+            const labelUList& phase,
+            const UList<vector>& omega = UList<vector>()
+        );
+
+        //- Every processor's next id the largest (after loading particles)
+        void syncIds();
+
+        //- Positions and diameters of all particles (every processor's)
+        //- that meet a box (collective)
+        void gatherInBox
+        (
+            const boundBox& bb,
+            List<point>& x,
+            List<scalar>& d
+        ) const;
+
+        //- Largest diameter of all particles (collective)
+        scalar maxDiameter() const;
+
+        //- Particles this processor received by migration so far
+        label nMigrated() const { return nMigrated_; }
+
+        //- Owned particles copied to each processor as ghosts
+        const std::vector<std::vector<label>>& ghostSend() const
+        {
+            return ghostSend_;
+        }
 
     // Checkpoint (exact restart)
 

@@ -1,5 +1,6 @@
 #include "demCloud.H"
 #include "tangentialSpring.H"
+#include "PstreamReduceOps.H"
 #include <algorithm>
 #include <ctime>
 
@@ -39,6 +40,8 @@ void Foam::dem::demCloud::rebuildLists()
     wallHist_.clear();
     wallHistStart_.clear();
 
+    if (parallel()) migrateParticles(saved);
+
     if
     (
         reorderInterval_ > 0
@@ -49,7 +52,9 @@ void Foam::dem::demCloud::rebuildLists()
         p.reorder(search_.localityOrder(p));
     }
 
+    if (parallel()) exchangeGhosts();
     search_.build(p);
+    if (parallel()) search_.orientGhostPairs(p);
     // After the reorder: it reallocates the arrays
     const particleStore::idType* id = p.id();
     const label nPairs = search_.nPairs();
@@ -108,9 +113,13 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
     s.skin = search_.skin();
     s.nBuilds = nBuilds();
     s.displacementBound = displacementBound_;
+    // A pair with a ghost is listed on both processors, oriented from the
+    // smaller id: the processor owning that particle saves it
+    const label* pr = search_.pairs();
+    const label nOwned = particles_.nOwned();
     for (label k = 0; k < label(pairXi_.size()); ++k)
     {
-        if (magSqr(pairXi_[k]) > 0)
+        if (magSqr(pairXi_[k]) > 0 && pr[2*k] < nOwned)
         {
             s.pairIds.push_back(savedId_[2*k]);
             s.pairIds.push_back(savedId_[2*k + 1]);
@@ -196,6 +205,7 @@ void Foam::dem::demCloud::buildWallCandidates()
     {
         maxRange = max(maxRange, 0.5*p.d()[i] + search_.skin());
     }
+    if (Pstream::parRun()) Foam::reduce(maxRange, maxOp<scalar>());
     for (wall& w : walls_) w.setSearchRange(maxRange);
 
     DynamicList<label> prims;

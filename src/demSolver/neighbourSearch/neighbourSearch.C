@@ -254,3 +254,18 @@ Foam::labelList Foam::dem::neighbourSearch::localityOrder
     for (label i = 0; i < n; ++i) order[i] = k[i].second;
     return order;
 }
+
+
+void Foam::dem::neighbourSearch::orientGhostPairs(const particleStore& p)
+{
+    const label nOwned = p.nOwned();
+    const particleStore::idType* id = p.id();
+    for (size_t k = 0; k < pairs_.size(); k += 2)
+    {
+        const label i = pairs_[k], j = pairs_[k + 1];
+        if ((i >= nOwned || j >= nOwned) && id[i] > id[j])
+        {
+            std::swap(pairs_[k], pairs_[k + 1]);
+        }
+    }
+}

@@ -97,6 +97,10 @@ public:
     //- Build the pair list
     void build(const particleStore& p);
 
+    //- List each pair of an owned particle and a ghost from the smaller
+    //- global id (both processors then evaluate it alike)
+    void orientGhostPairs(const particleStore& p);
+
     //- Order of the owned particles by the cells of the finest level
     labelList localityOrder(const particleStore& p) const;
 

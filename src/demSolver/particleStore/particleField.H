@@ -45,6 +45,8 @@ namespace fieldFlag
     static const unsigned restart = 2;
     static const unsigned ghost = 4;
     static const unsigned migrate = 8;
+    //- Sent to the ghosts at every step (position, velocities)
+    static const unsigned refresh = 16;
 }
 
 //- The declaration of a field

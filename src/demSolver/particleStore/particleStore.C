@@ -10,14 +10,15 @@ Foam::dem::particleStore::particleStore(const label proc, const label nProcs)
 {
     using namespace fieldFlag;
     const unsigned state = restart | ghost | migrate;
-    x_ = &addField<vector>("x", "m", state);
-    U_ = &addField<vector>("U", "m/s", output | state);
-    omega_ = &addField<vector>("omega", "rad/s", output | state);
+    x_ = &addField<vector>("x", "m", state | refresh);
+    U_ = &addField<vector>("U", "m/s", output | state | refresh);
+    omega_ = &addField<vector>("omega", "rad/s", output | state | refresh);
     // The force and torque of the last step start the next one
     f_ = &addField<vector>("f", "N", restart | migrate);
     t_ = &addField<vector>("t", "N m", restart | migrate);
-    fOld_ = &addField<vector>("fOld", "N", 0);
-    tOld_ = &addField<vector>("tOld", "N m", 0);
+    // Migrated: a particle may move between drift and kick
+    fOld_ = &addField<vector>("fOld", "N", migrate);
+    tOld_ = &addField<vector>("tOld", "N m", migrate);
     d_ = &addField<scalar>("d", "m", output | state);
     m_ = &addField<scalar>("mass", "kg", output | ghost | migrate);
     I_ = &addField<scalar>("I", "kg m^2", ghost | migrate);

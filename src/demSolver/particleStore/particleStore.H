@@ -85,12 +85,18 @@ private:
     void setMassAndInertia(const label i, const scalar density)
     {
         const scalar d = d_->values()[i];
-        const scalar m = density*constant::mathematical::pi*d*d*d/6.0;
+        const scalar m = massOf(density, d);
         m_->values()[i] = m;
         I_->values()[i] = 0.1*m*d*d;
     }
 
 public:
+
+    //- Mass of a sphere [kg], as every particle's mass is computed
+    static scalar massOf(const scalar density, const scalar d)
+    {
+        return density*constant::mathematical::pi*d*d*d/6.0;
+    }
 
     //- Construct empty; ids are proc, proc + nProcs, proc + 2 nProcs, ...
     explicit particleStore(const label proc = 0, const label nProcs = 1);

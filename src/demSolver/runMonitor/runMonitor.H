@@ -32,6 +32,8 @@ class runMonitor
     scalar lastWall_;
     label lastStep_;
     double particleSteps_;
+    //- Migrations of all processors at the last report
+    label lastMigrated_ = 0;
     double particleStepsLast_;
 
 public:

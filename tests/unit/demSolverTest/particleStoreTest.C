@@ -68,6 +68,9 @@ TEST(particleStore, migrationAndGhostBuffers)
     auto& qa = a.addField<label>("cell", "", dem::fieldFlag::migrate);
     b.addField<label>("cell", "", dem::fieldFlag::migrate);
     for (label i = 0; i < 4; ++i) qa.values()[i] = 100 + i;
+    auto& scratch = a.addField<scalar>("scratch", "", 0);
+    b.addField<scalar>("scratch", "", 0, -1);
+    for (label i = 0; i < 4; ++i) scratch.values()[i] = 5;
 
     // Migrate particles 1 and 3 from a to b
     std::vector<char> buf;
@@ -91,8 +94,10 @@ TEST(particleStore, migrationAndGhostBuffers)
         EXPECT_EQ(b.I()[k], a.I()[i]);
         EXPECT_EQ(b.phase()[k], a.phase()[i]);
         EXPECT_EQ(b.field<label>("cell").values()[k], 100 + i);
-        // Not a migrate field: the default
-        EXPECT_EQ(b.fOld()[k], vector::zero);
+        // The previous force travels (a particle may migrate between the
+        // drift and the kick); a field without the flag gets its default
+        EXPECT_EQ(b.fOld()[k], a.fOld()[i]);
+        EXPECT_EQ(b.field<scalar>("scratch").values()[k], -1);
     }
 
     // Ghosts: appended after the owned ones, refreshed in place, cleared

@@ -1,5 +1,8 @@
 #include "massLedger.H"
 #include "error.H"
+#include "byteExchange.H"
+#include "PstreamReduceOps.H"
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -17,7 +20,10 @@ Foam::dem::massLedger::massLedger(const label nPhases)
     mInserted_(nPhases, 0),
     mRemoved_(nPhases, 0),
     nLost_(nPhases, 0),
-    mLost_(nPhases, 0)
+    mLost_(nPhases, 0),
+    syncedN_(3*nPhases, 0),
+    syncedM_(3*nPhases, 0),
+    syncedEvents_(0)
 {}
 
 
@@ -149,18 +155,130 @@ Foam::dem::massLedger::exactMass Foam::dem::massLedger::exactInDomain
 
 bool Foam::dem::massLedger::balanced(const particleStore& p) const
 {
+    bool ok = true;
     for (label ph = 0; ph < nPhases_; ++ph)
     {
-        if (nInserted_[ph] != nInDomain(p, ph) + nRemoved_[ph] + nLost_[ph])
+        const label n = nInDomainAll(p, ph);
+        const exactMass m = exactInDomainAll(p, ph);
+        if (nInserted_[ph] != n + nRemoved_[ph] + nLost_[ph]) ok = false;
+        if (mInserted_[ph] != m + mRemoved_[ph] + mLost_[ph]) ok = false;
+    }
+    return ok;
+}
+
+
+Foam::label Foam::dem::massLedger::nInDomainAll
+(
+    const particleStore& p,
+    const label ph
+)
+{
+    label n = nInDomain(p, ph);
+    if (Pstream::parRun()) Foam::reduce(n, sumOp<label>());
+    return n;
+}
+
+
+Foam::dem::massLedger::exactMass Foam::dem::massLedger::exactInDomainAll
+(
+    const particleStore& p,
+    const label ph
+)
+{
+    exactMass m = exactInDomain(p, ph);
+    if (!Pstream::parRun()) return m;
+    std::vector<char> buf;
+    byteExchange::append(buf, m);
+    m = 0;
+    for (const std::vector<char>& b : byteExchange::allGather(buf))
+    {
+        const char* pos = b.data();
+        m += byteExchange::take<exactMass>(pos);
+    }
+    return m;
+}
+
+
+std::vector<Foam::label> Foam::dem::massLedger::counts() const
+{
+    std::vector<label> c(nInserted_);
+    c.insert(c.end(), nRemoved_.begin(), nRemoved_.end());
+    c.insert(c.end(), nLost_.begin(), nLost_.end());
+    return c;
+}
+
+
+std::vector<Foam::dem::massLedger::exactMass>
+Foam::dem::massLedger::masses() const
+{
+    std::vector<exactMass> m(mInserted_);
+    m.insert(m.end(), mRemoved_.begin(), mRemoved_.end());
+    m.insert(m.end(), mLost_.begin(), mLost_.end());
+    return m;
+}
+
+
+void Foam::dem::massLedger::sync()
+{
+    std::vector<label> n(counts());
+    std::vector<exactMass> m(masses());
+    if (Pstream::parRun())
+    {
+        // This processor's bookings since the last sync, and its events
+        std::vector<char> buf;
+        for (size_t k = 0; k < n.size(); ++k)
         {
-            return false;
+            byteExchange::append(buf, label(n[k] - syncedN_[k]));
+            byteExchange::append(buf, exactMass(m[k] - syncedM_[k]));
         }
-        if (mInserted_[ph] != exactInDomain(p, ph) + mRemoved_[ph] + mLost_[ph])
+        for (size_t k = syncedEvents_; k < events_.size(); ++k)
         {
-            return false;
+            byteExchange::append(buf, events_[k]);
+        }
+        n = syncedN_;
+        m = syncedM_;
+        events_.resize(syncedEvents_);
+        for (const std::vector<char>& b : byteExchange::allGather(buf))
+        {
+            const char* pos = b.data();
+            for (size_t k = 0; k < n.size(); ++k)
+            {
+                n[k] += byteExchange::take<label>(pos);
+                m[k] += byteExchange::take<exactMass>(pos);
+            }
+            while (pos < b.data() + b.size())
+            {
+                events_.push_back(byteExchange::take<event>(pos));
+            }
+        }
+        const label nPh = nPhases_;
+        for (label ph = 0; ph < nPh; ++ph)
+        {
+            nInserted_[ph] = n[ph];
+            nRemoved_[ph] = n[nPh + ph];
+            nLost_[ph] = n[2*nPh + ph];
+            mInserted_[ph] = m[ph];
+            mRemoved_[ph] = m[nPh + ph];
+            mLost_[ph] = m[2*nPh + ph];
         }
     }
-    return true;
+    std::stable_sort
+    (
+        events_.begin() + syncedEvents_, events_.end(),
+        [](const event& a, const event& b)
+        {
+            return a.time < b.time || (a.time == b.time && a.id < b.id);
+        }
+    );
+    markSynced();
+}
+
+
+void Foam::dem::massLedger::markSynced()
+{
+    syncedN_ = counts();
+    syncedM_ = masses();
+    syncedEvents_ = events_.size();
 }
 
 

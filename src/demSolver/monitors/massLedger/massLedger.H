@@ -71,6 +71,16 @@ private:
     //- Removals in discharge order
     std::vector<event> events_;
 
+    //- The state of the last sync() (the same on every processor):
+    //  counts, masses (inserted, removed, lost) and the number of events
+    std::vector<label> syncedN_;
+    std::vector<exactMass> syncedM_;
+    size_t syncedEvents_;
+
+    //- Counts and masses as one list each (sync)
+    std::vector<label> counts() const;
+    std::vector<exactMass> masses() const;
+
 public:
 
     //- Construct for a number of phases
@@ -136,8 +146,28 @@ public:
         static exactMass exactInDomain(const particleStore& p, const label ph);
 
         //- True if inserted = in domain + removed + lost (counts, masses)
-        //  exactly for every phase
+        //  exactly for every phase, over all processors (collective; call
+        //  sync() first)
         bool balanced(const particleStore& p) const;
+
+    // Parallel
+
+        //- Make every processor's ledger the run's (collective): each
+        //  processor books what happened to its own particles, sync() adds
+        //  every processor's bookings since the last sync, in integers (so
+        //  the sums are exact and independent of the processor count), and
+        //  merges the new events in order of (time, id). In a serial run
+        //  it only orders the new events
+        void sync();
+
+        //- Take the current state as synced (after setState on every
+        //  processor alike)
+        void markSynced();
+
+        //- In-domain count and mass of a phase over all processors
+        //  (collective)
+        static label nInDomainAll(const particleStore& p, const label ph);
+        static exactMass exactInDomainAll(const particleStore& p, const label ph);
 };
 
 } // End namespace dem

@@ -167,14 +167,17 @@ void Foam::dem::fillRegion::fill(demCloud& cloud, const stage& s)
     );
     if (all.empty()) return;
 
-    const particleStore& p = cloud.particles();
-    scalar h = all.front().first;
-    for (label i = 0; i < p.nOwned(); ++i) h = max(h, p.d()[i]);
+    const scalar h = max(all.front().first, cloud.maxDiameter());
     boundBox bb(reg.bounds());
     bb.min() -= vector::uniform(h);
     bb.max() += vector::uniform(h);
     placementGrid grid(h);
-    grid.addParticles(p, bb);
+    {
+        List<point> x;
+        List<scalar> d;
+        cloud.gatherInBox(bb, x, d);
+        forAll(x, k) grid.add(x[k], 0.5*d[k]);
+    }
 
     const scalar pi = constant::mathematical::pi;
     const label nTarget = label(all.size());
@@ -206,10 +209,11 @@ void Foam::dem::fillRegion::fill(demCloud& cloud, const stage& s)
         }
         failures = 0;
         grid.add(x, r);
-        insert(cloud, x, s.U, dp.first, dp.second);
+        insert(x, s.U, dp.first, dp.second);
         placedVolume += pi*pow3(dp.first)/6;
         ++nPlaced;
     }
+    commit(cloud);
     Info<< "injection " << name() << ": placed " << nPlaced
         << " particles, volume fraction " << placedVolume/reg.volume()
         << endl;

@@ -113,18 +113,35 @@ void Foam::dem::injectionModel::reportSizes
 }
 
 
-Foam::label Foam::dem::injectionModel::insert
+void Foam::dem::injectionModel::insert
 (
-    demCloud& cloud,
     const vector& x,
     const vector& U,
     const scalar d,
     const label phase
 )
 {
-    const label i = cloud.addParticle(x, U, d, phase);
-    ledger_->inserted(phase, cloud.particles().m()[i]);
-    return i;
+    newX_.append(x);
+    newU_.append(U);
+    newD_.append(d);
+    newPhase_.append(phase);
+}
+
+
+void Foam::dem::injectionModel::commit(demCloud& cloud)
+{
+    const labelList index(cloud.addParticles(newX_, newU_, newD_, newPhase_));
+    for (const label i : index)
+    {
+        if (i >= 0)
+        {
+            ledger_->inserted(cloud.particles().phase()[i], cloud.particles().m()[i]);
+        }
+    }
+    newX_.clear();
+    newU_.clear();
+    newD_.clear();
+    newPhase_.clear();
 }
 
 
@@ -135,8 +152,7 @@ Foam::scalar Foam::dem::injectionModel::sphereMass
     const scalar d
 )
 {
-    return cloud.materials().density(phase)*constant::mathematical::pi
-        *pow3(d)/6;
+    return particleStore::massOf(cloud.materials().density(phase), d);
 }
 
 

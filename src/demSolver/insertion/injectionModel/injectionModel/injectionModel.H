@@ -48,6 +48,7 @@ SourceFiles
 
 #include "cloudFunction.H"
 #include "massLedger.H"
+#include "DynamicList.H"
 #include "psdModel.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
@@ -78,6 +79,12 @@ protected:
         //- Random number generator
         std::mt19937_64 gen_;
 
+        //- Particles queued by insert()
+        DynamicList<vector> newX_;
+        DynamicList<vector> newU_;
+        DynamicList<scalar> newD_;
+        DynamicList<label> newPhase_;
+
 
     // Protected Member Functions
 
@@ -106,15 +113,19 @@ protected:
             const std::vector<scalar>& sampled
         ) const;
 
-        //- Add a particle to the cloud and the ledger; returns its index
-        label insert
+        //- Queue a particle for insertion (see commit)
+        void insert
         (
-            demCloud& cloud,
             const vector& x,
             const vector& U,
             const scalar d,
             const label phase
         );
+
+        //- Add the queued particles to the cloud and the ledger: every
+        //  processor draws the same particles, each keeps those in its
+        //  subdomain (demCloud::addParticles; collective)
+        void commit(demCloud& cloud);
 
         //- Mass of a sphere of a phase [kg]
         static scalar sphereMass

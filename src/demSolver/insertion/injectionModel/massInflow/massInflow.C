@@ -163,8 +163,7 @@ void Foam::dem::massInflow::insertBatch(demCloud& cloud)
         h = max(h, s.psd->maxDiameter());
         depthMax = max(depthMax, mag(s.U & n)*interval_);
     }
-    const particleStore& p = cloud.particles();
-    for (label i = 0; i < p.nOwned(); ++i) h = max(h, p.d()[i]);
+    h = max(h, cloud.maxDiameter());
     boundBox bb(patch_->bounds());
     bb.add(bb.min() + depthMax*n);
     bb.add(bb.max() + depthMax*n);
@@ -173,7 +172,12 @@ void Foam::dem::massInflow::insertBatch(demCloud& cloud)
     bb.min() -= vector::uniform(h);
     bb.max() += vector::uniform(h);
     placementGrid grid(h);
-    grid.addParticles(p, bb);
+    {
+        List<point> x;
+        List<scalar> d;
+        cloud.gatherInBox(bb, x, d);
+        forAll(x, k) grid.add(x[k], 0.5*d[k]);
+    }
 
     for (source& s : sources_)
     {
@@ -210,11 +214,12 @@ void Foam::dem::massInflow::insertBatch(demCloud& cloud)
                 break;
             }
             grid.add(x, r);
-            const label i = insert(cloud, x, s.U, s.nextD, s.phase);
-            s.inserted += cloud.particles().m()[i];
+            insert(x, s.U, s.nextD, s.phase);
+            s.inserted += m;
             s.nextD = s.psd->sample(gen_);
         }
     }
+    commit(cloud);
 }
 
 

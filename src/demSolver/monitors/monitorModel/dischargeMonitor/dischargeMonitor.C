@@ -1,3 +1,4 @@
+#include "Pstream.H"
 #include "dischargeMonitor.H"
 #include "demCloud.H"
 #include "demDictRead.H"
@@ -108,6 +109,8 @@ Foam::dem::dischargeMonitor::segregation() const
 
 void Foam::dem::dischargeMonitor::writeSegregation() const
 {
+    if (!Pstream::master()) return;
+    mkDir(outputDir_);
     OFstream os(outputDir_/"segregation.dat");
     os  << "# segregation curve: " << nSamples_ << " equal-mass samples, "
         << "initial mass " << M0_ << " kg, fines mass fraction "
@@ -124,6 +127,7 @@ void Foam::dem::dischargeMonitor::write(const demCloud& cloud)
 {
     const particleStore& p = cloud.particles();
     const materialTable& mat = cloud.materials();
+    ledger_->sync();
     if (!ledger_->balanced(p))
     {
         FatalErrorInFunction
@@ -131,6 +135,13 @@ void Foam::dem::dischargeMonitor::write(const demCloud& cloud)
             << cloud.time() << " (particles added or removed outside the "
             << "injection models and outlets)" << abort(FatalError);
     }
+    std::vector<scalar> inDomain(mat.nPhases());
+    for (label ph = 0; ph < mat.nPhases(); ++ph)
+    {
+        inDomain[ph] = massLedger::toScalar(massLedger::exactInDomainAll(p, ph));
+    }
+    if (started_) writeSegregation();
+    if (!Pstream::master()) return;
     if (!dischargeFile_.valid())
     {
         mkDir(outputDir_);
@@ -159,10 +170,9 @@ void Foam::dem::dischargeMonitor::write(const demCloud& cloud)
     os  << ' ' << total;
     for (label ph = 0; ph < mat.nPhases(); ++ph)
     {
-        os  << ' ' << massLedger::toScalar(massLedger::exactInDomain(p, ph));
+        os  << ' ' << inDomain[ph];
     }
     os  << endl;
-    if (started_) writeSegregation();
 }
 
 
@@ -172,11 +182,12 @@ void Foam::dem::dischargeMonitor::postStep(demCloud& cloud)
     if (!started_ && t >= startTime_)
     {
         started_ = true;
+        ledger_->sync();
         const particleStore& p = cloud.particles();
         for (label ph = 0; ph < cloud.materials().nPhases(); ++ph)
         {
             const scalar m =
-                massLedger::toScalar(massLedger::exactInDomain(p, ph));
+                massLedger::toScalar(massLedger::exactInDomainAll(p, ph));
             M0_ += m;
             if (ph == fines_) M0fines_ = m;
         }
