@@ -240,6 +240,10 @@ private:
         std::vector<label> ghostFrom_;
         //- Particles received by migration so far
         label nMigrated_ = 0;
+        //- Message buffers of the ghost refresh (kept: no allocation per
+        //- step)
+        std::vector<std::vector<char>> refreshOut_;
+        std::vector<std::vector<char>> refreshIn_;
 
     // Private Member Functions
 

@@ -1,5 +1,7 @@
 #include "demCloud.H"
 #include "Pstream.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
 #include "PstreamReduceOps.H"
 #include "ListOps.H"
 #include "byteExchange.H"
@@ -312,21 +314,43 @@ void Foam::dem::demCloud::exchangeGhosts()
 
 void Foam::dem::demCloud::refreshGhosts()
 {
+    // Both sides know the sizes (the ghost lists of the last build): plain
+    // non-blocking point-to-point messages, no size exchange
     particleStore& p = particles_;
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
-    std::vector<std::vector<char>> out(nProcs);
+    const size_t entry = p.packedSize(fieldFlag::refresh);
+    refreshOut_.resize(nProcs);
+    refreshIn_.resize(nProcs);
+    const label start = UPstream::nRequests();
     for (label q = 0; q < nProcs; ++q)
     {
-        if (q == me) continue;
-        out[q].reserve(ghostSend_[q].size()*p.packedSize(fieldFlag::refresh));
-        for (const label i : ghostSend_[q]) p.pack(i, fieldFlag::refresh, out[q]);
+        const label nIn = ghostFrom_[q + 1] - ghostFrom_[q];
+        if (q == me || !nIn) continue;
+        refreshIn_[q].resize(nIn*entry);
+        UIPstream::read
+        (
+            UPstream::commsTypes::nonBlocking, q, refreshIn_[q].data(),
+            std::streamsize(refreshIn_[q].size())
+        );
     }
-    const std::vector<std::vector<char>> in(byteExchange::exchange(out));
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q == me || ghostSend_[q].empty()) continue;
+        std::vector<char>& b = refreshOut_[q];
+        b.clear();
+        for (const label i : ghostSend_[q]) p.pack(i, fieldFlag::refresh, b);
+        UOPstream::write
+        (
+            UPstream::commsTypes::nonBlocking, q, b.data(),
+            std::streamsize(b.size())
+        );
+    }
+    UPstream::waitRequests(start);
     for (label q = 0; q < nProcs; ++q)
     {
         if (q == me) continue;
-        const char* pos = in[q].data();
+        const char* pos = refreshIn_[q].data();
         for (label i = ghostFrom_[q]; i < ghostFrom_[q + 1]; ++i)
         {
             p.unpackInto(i, fieldFlag::refresh, pos);
