@@ -53,6 +53,13 @@ foreach(dir ${tutorialDirs})
         add_test(NAME tutorial.${name}
             COMMAND "${DPMFOAM_DIR}/tutorials/Alltest" "${name}")
         set_tests_properties(tutorial.${name} PROPERTIES TIMEOUT 900)
+        # And on two processors (the tutorials that support -parallel)
+        file(READ "${dir}/Allrun" allrun)
+        if(allrun MATCHES "-parallel" OR allrun MATCHES "runBidisperse")
+            add_test(NAME tutorial.${name}.parallel
+                COMMAND "${DPMFOAM_DIR}/tutorials/Alltest" -parallel "${name}")
+            set_tests_properties(tutorial.${name}.parallel PROPERTIES TIMEOUT 900)
+        endif()
     endif()
 endforeach()
 

@@ -6,9 +6,10 @@
   the positions file and carries the fields d and U;
 - a coupled case (alpha written): the same reader's internal mesh carries
   the gas fields p, U and alpha on every cell;
-- vtkXMLPolyDataReader on every .vtp of VTK/<cloud>.pvd, checked against
-  the .pvd's list (times ascending, files present, same count as the
-  lagrangian cloud at the latest time);
+- vtkXMLPolyDataReader on every .vtp of VTK/<cloud>.pvd (a parallel run's
+  .pvtp with vtkXMLPPolyDataReader), checked against the .pvd's list
+  (times ascending, files present, same count as the lagrangian cloud at
+  the latest time);
 - log.dpmHopperFoam: no particle was lost (left the domain away from an
   outlet): the summary's lost count is zero at every report.
 
@@ -145,7 +146,8 @@ def main():
         fail(pvd + ": times not ascending")
     for s in sets:
         vtp = os.path.join(case, "VTK", s.get("file"))
-        x = vtk.vtkXMLPolyDataReader()
+        x = (vtk.vtkXMLPPolyDataReader() if vtp.endswith(".pvtp")
+             else vtk.vtkXMLPolyDataReader())
         x.SetFileName(vtp)
         x.Update()
         if not os.path.isfile(vtp) or x.GetErrorCode():

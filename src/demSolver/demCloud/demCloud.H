@@ -392,6 +392,11 @@ public:
             const UList<vector>& omega = UList<vector>()
         );
 
+        //- Rebuild the lists now in a parallel run, so that every particle
+        //- is on the processor of its subdomain (collective; nothing in
+        //- serial). The coupling calls it before it locates the particles
+        void migrateNow();
+
         //- Every processor's next id the largest (after loading particles)
         void syncIds();
 

@@ -98,6 +98,12 @@ Foam::labelList Foam::dem::demCloud::addParticles
 }
 
 
+void Foam::dem::demCloud::migrateNow()
+{
+    if (parallel() && initialised_) rebuildLists();
+}
+
+
 void Foam::dem::demCloud::syncIds()
 {
     if (!Pstream::parRun()) return;

@@ -4,6 +4,7 @@
 #include "fvc.H"
 #include "mathematicalConstants.H"
 #include "demDictRead.H"
+#include "PstreamReduceOps.H"
 
 namespace
 {
@@ -109,6 +110,8 @@ Foam::vansCoupling::vansCoupling
 void Foam::vansCoupling::updateVoidFraction()
 {
     dem::particleStore& p = cloud_.particles();
+    // In parallel every particle first goes to the processor of its cell
+    cloud_.migrateNow();
     locator_.locate(p);
     nOutside_ = voidFraction_->weights(p);
     volScalarField solid
@@ -203,6 +206,7 @@ void Foam::vansCoupling::exchangeMomentum(const scalar dtFluid)
     voidFraction_->spread(coeff.cdata(), gas_.Ksl());
     gas_.Ksl().correctBoundaryConditions();
     gas_.Fp().correctBoundaryConditions();
+    reduce(gained, sumOp<vector>());
     const vector lost = gSum(gas_.Fp().primitiveField()*mesh_.V().field())*dtFluid;
     Info<< "    momentum exchange [N s]: particles gained " << gained
         << ", gas lost " << lost << endl;
@@ -224,6 +228,8 @@ Foam::label Foam::vansCoupling::evolve(const scalar tEnd)
     {
         exchangeMomentum(dtFluid);
     }
+    reduce(nClipped_, sumOp<label>());
+    reduce(nOutside_, sumOp<label>());
     if (nClipped_ || nOutside_)
     {
         Info<< "    " << nClipped_ << " cells with the gas fraction clipped at "
