@@ -10,6 +10,7 @@
 #include "domainGuard.H"
 #include "demDictRead.H"
 #include "IFstream.H"
+#include "volFields.H"
 #include "PstreamReduceOps.H"
 #include "ListListOps.H"
 #include <algorithm>
@@ -626,6 +627,7 @@ void Foam::demCaseFunctions::write()
     (
         p, labelUList(particleLocator::cellField(p).data(), p.nOwned())
     );
+    writeParticleCount();
     const scalar tLag = clock.timeIncrement();
     scalar tVtk = 0;
     if (vtkWriter_.valid())
@@ -644,4 +646,26 @@ void Foam::demCaseFunctions::write()
         << " outside the mesh); locate " << 1e3*tLocate
         << " ms, lagrangian " << 1e3*tLag << " ms, VTK " << 1e3*tVtk
         << " ms" << endl;
+}
+
+
+void Foam::demCaseFunctions::writeParticleCount() const
+{
+    const dem::particleStore& p = cloud_.particles();
+    const label* cells = particleLocator::cellField(cloud_.particles()).data();
+    volScalarField count
+    (
+        IOobject
+        (
+            "particleCount", mesh_.time().timeName(), mesh_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        mesh_,
+        dimensionedScalar(dimless, Zero)
+    );
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        if (cells[i] >= 0) count[cells[i]] += 1;
+    }
+    count.write();
 }

@@ -9,7 +9,9 @@ Description
     ids); create the insertion, outlet and monitor functions of
     demProperties; at each write time, locate the particles in the mesh
     and write the cloud as an OpenFOAM lagrangian cloud
-    (<time>/lagrangian/<cloudName>) and as VTK (VTK/<cloudName>_<i>.vtp
+    (<time>/lagrangian/<cloudName>), the number of particles per cell
+    (<time>/particleCount, a volScalarField: decomposePar's weightField to
+    balance a parallel run by particles, see doc/parallel.md) and as VTK (VTK/<cloudName>_<i>.vtp
     with the series VTK/<cloudName>.pvd), and print what writing cost.
 
     Every entry of demProperties must be known: an unknown one (a typo)
@@ -106,6 +108,10 @@ class demCaseFunctions
 
     //- Give the domain guard the mesh as its inside test
     void guardMesh();
+
+    //- Write the number of particle centres per cell, particleCount (the
+    //- weightField of decomposePar, to balance a run by particles)
+    void writeParticleCount() const;
 
 public:
 

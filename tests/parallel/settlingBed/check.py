@@ -9,6 +9,9 @@ counts.
 - the 2-processor run reconstructed with reconstructPar has every particle
   once (ids, read by vtkPOpenFOAMReader, ParaView's reader), as has the
   decomposed case;
+- decomposed by particles (decomposePar's weightField particleCount of
+  the pour) a cut across the height balances the particles within 10 %,
+  where the cut by cells leaves 40 % more than the mean on one processor;
 - the last VTK write of the 2-processor run is one .pvtp whose pieces
   hold every particle once;
 - the mass ledger: inserted = in domain (no outlet), on every run.
@@ -108,7 +111,7 @@ def main():
           "|U|max %.3g m/s" % (len(ref["id"]), ref["step"], ref["t"], umax))
     if ref["nInserted"].sum() != len(ref["id"]) + ref["nRemoved"].sum():
         fail("serial ledger out of balance")
-    for name in ("np2", "np4", "np2to1", "np1to4"):
+    for name in ("np2", "np4", "np2to1", "np1to4", "np2byParticles"):
         s = final_state(os.path.join(work, name))
         if s["step"] != ref["step"] or not np.array_equal(s["id"], ref["id"]):
             fail("%s: DEM step %d, %d ids; serial: step %d, %d ids"
@@ -129,6 +132,17 @@ def main():
         print("check.py: %s: %d particles migrated" % (name, n))
         if n <= 0:
             fail(name + ": no particle migrated (the test needs migration)")
+    imb = {}
+    for name in ("np2byCells", "np2byParticles"):
+        log = open(os.path.join(work, name, "log.dpmHopperFoam")).read()
+        imb[name] = float(re.findall(r"imbalance max/mean ([0-9.eE+-]+)",
+                                     log)[-1])
+    print("check.py: cut across the height: particle imbalance (max/mean) "
+          "%.3f by cells, %.3f with weightField particleCount"
+          % (imb["np2byCells"], imb["np2byParticles"]))
+    if imb["np2byParticles"] > 1.1 or imb["np2byCells"] < 1.3:
+        fail("balancing by particleCount: imbalance %.3f (by cells %.3f)"
+             % (imb["np2byParticles"], imb["np2byCells"]))
     for decomposed in (True, False):
         ids = np.sort(read_cloud(os.path.join(work, "np2"), decomposed))
         kind = "decomposed" if decomposed else "reconstructed"
