@@ -3,6 +3,7 @@
 #include "mathematicalConstants.H"
 #include "psdModel.H"
 #include "PstreamReduceOps.H"
+#include <chrono>
 
 Foam::dem::demCloud::demCloud
 (
@@ -276,8 +277,13 @@ bool Foam::dem::demCloud::needsRebuild()
      || wallsMovedTooFar();
     if (parallel())
     {
+        const auto t0 = std::chrono::steady_clock::now();
         Foam::reduce(rebuild, orOp<bool>());
         if (!rebuild) refreshGhosts();
+        commTime_ += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - t0
+        ).count();
     }
     return rebuild;
 }

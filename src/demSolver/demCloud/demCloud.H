@@ -240,6 +240,9 @@ private:
         std::vector<label> ghostFrom_;
         //- Particles received by migration so far
         label nMigrated_ = 0;
+        //- Wall-clock seconds in ghost refresh, migration and ghost
+        //- exchange (reductions included)
+        double commTime_ = 0;
         //- Message buffers of the ghost refresh (kept: no allocation per
         //- step)
         std::vector<std::vector<char>> refreshOut_;
@@ -414,6 +417,10 @@ public:
 
         //- Particles this processor received by migration so far
         label nMigrated() const { return nMigrated_; }
+
+        //- Wall-clock seconds this processor spent communicating (ghost
+        //- refresh, migration, ghost exchange, the rebuild reduction)
+        double commTime() const { return commTime_; }
 
         //- Owned particles copied to each processor as ghosts
         const std::vector<std::vector<label>>& ghostSend() const

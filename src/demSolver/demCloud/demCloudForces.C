@@ -3,6 +3,7 @@
 #include "PstreamReduceOps.H"
 #include <algorithm>
 #include <ctime>
+#include <chrono>
 
 namespace
 {
@@ -40,7 +41,12 @@ void Foam::dem::demCloud::rebuildLists()
     wallHist_.clear();
     wallHistStart_.clear();
 
+    auto tComm = std::chrono::steady_clock::now();
     if (parallel()) migrateParticles(saved);
+    double comm = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - tComm
+    ).count();
 
     if
     (
@@ -52,7 +58,13 @@ void Foam::dem::demCloud::rebuildLists()
         p.reorder(search_.localityOrder(p));
     }
 
+    tComm = std::chrono::steady_clock::now();
     if (parallel()) exchangeGhosts();
+    comm += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - tComm
+    ).count();
+    commTime_ += comm;
     search_.build(p);
     if (parallel()) search_.orientGhostPairs(p);
     // After the reorder: it reallocates the arrays

@@ -77,7 +77,9 @@ void Foam::dem::runMonitor::report(Ostream& os, const scalar endTime)
         os  << "    processors " << Pstream::nProcs() << ": particles min "
             << nMin << " max " << nMax << " (imbalance max/mean "
             << (mean > 0 ? nMax/mean : 1) << "), ghosts max " << nGhost
-            << ", migrated " << migrated - lastMigrated_ << endl;
+            << ", migrated " << migrated - lastMigrated_
+            << ", communication " << returnReduce(cloud_.commTime(), maxOp<scalar>())
+            << " s (largest, since the start)" << endl;
         lastMigrated_ = migrated;
     }
 
