@@ -193,6 +193,12 @@ void Foam::dividedVoidFraction::addParticle
         }
         if (c < 0)
         {
+            if (Pstream::parRun())
+            {
+                // Maybe in another processor's cells
+                appendRemote(xk, 1);
+                continue;
+            }
             ++nPointsOutside_;
             c = celli;
         }

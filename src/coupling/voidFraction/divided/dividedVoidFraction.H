@@ -36,9 +36,11 @@ Description
     planes of the face centres and area vectors decide. A point beyond a
     boundary face, or a walk longer than 8 steps, is left to the
     particleLocator's search (exact; needed only where the domain is not
-    convex). A point outside the mesh (beyond a wall, or on another
-    processor) gives its share back to the particle's own cell, so the
-    solid volume is conserved. Only the faces whose planes the sphere
+    convex). In a parallel run a point outside this processor's mesh goes
+    to the cell of the processor that holds it (voidFractionModel's shares
+    on other processors); a point outside the whole mesh (beyond a wall)
+    gives its share back to the particle's own cell, so the solid volume
+    is conserved. Only the faces whose planes the sphere
     crosses are tested for each point (often none: no look-up at all).
 
 Usage

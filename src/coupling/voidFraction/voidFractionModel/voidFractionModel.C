@@ -1,42 +1,11 @@
 #include "voidFractionModel.H"
+#include "byteExchange.H"
 
 namespace Foam
 {
     defineTypeNameAndDebug(voidFractionModel, 0);
     defineRunTimeSelectionTable(voidFractionModel, dictionary);
 }
-
-
-namespace
-{
-
-//- out[k] = sum_i w_ik q_i / V_k over the CSR weights
-template<class Type>
-void spreadCSR
-(
-    const Foam::labelList& offsets,
-    const Foam::UList<Foam::label>& cells,
-    const Foam::UList<Foam::scalar>& weights,
-    const Type* q,
-    Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>& out
-)
-{
-    using namespace Foam;
-    Field<Type>& f = out.primitiveFieldRef();
-    f = Zero;
-    const label n = offsets.size() - 1;
-    for (label i = 0; i < n; ++i)
-    {
-        for (label k = offsets[i]; k < offsets[i+1]; ++k)
-        {
-            f[cells[k]] += weights[k]*q[i];
-        }
-    }
-    f /= out.mesh().V().field();
-    out.correctBoundaryConditions();
-}
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -91,6 +60,9 @@ Foam::label Foam::voidFractionModel::weights(const dem::particleStore& p)
     volumes_.setSize(n);
     cells_.clear();
     weights_.clear();
+    remoteOf_.clear();
+    remoteX_.clear();
+    remoteW_.clear();
     nOutside_ = 0;
 
     offsets_[0] = 0;
@@ -105,13 +77,20 @@ Foam::label Foam::voidFractionModel::weights(const dem::particleStore& p)
         }
         else
         {
+            const label r0 = remoteW_.size();
+            particle_ = i;
             addParticle(x[i], d[i], cell[i]);
 
-            // Normalise: the particle's weights sum to 1
+            // Normalise: the particle's weights (here and on other
+            // processors) sum to 1
             scalar sum = 0;
             for (label k = offsets_[i]; k < weights_.size(); ++k)
             {
                 sum += weights_[k];
+            }
+            for (label k = r0; k < remoteW_.size(); ++k)
+            {
+                sum += remoteW_[k];
             }
             if (!(sum > 0))
             {
@@ -123,18 +102,138 @@ Foam::label Foam::voidFractionModel::weights(const dem::particleStore& p)
             {
                 weights_[k] /= sum;
             }
+            for (label k = r0; k < remoteW_.size(); ++k)
+            {
+                remoteW_[k] /= sum;
+            }
         }
         offsets_[i+1] = cells_.size();
     }
     endWeights();
+    if (Pstream::parRun())
+    {
+        resolveRemote();
+    }
 
     return nOutside_;
 }
 
 
+void Foam::voidFractionModel::resolveRemote()
+{
+    using namespace dem;
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    std::vector<char> mine;
+    for (const point& x : remoteX_) byteExchange::append(mine, x);
+    const std::vector<std::vector<char>> all(byteExchange::allGather(mine));
+
+    // Claim the others' points in this mesh: the lowest processor wins
+    labelList offset(nProcs + 1, 0);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        offset[q + 1] = offset[q] + label(all[q].size()/sizeof(point));
+    }
+    labelList claim(offset[nProcs], nProcs);
+    labelList found(offset[nProcs], -1);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q == me) continue;
+        const char* pos = all[q].data();
+        for (label k = offset[q]; k < offset[q + 1]; ++k)
+        {
+            found[k] = locator_.findCell(byteExchange::take<point>(pos));
+            if (found[k] >= 0) claim[k] = me;
+        }
+    }
+    Pstream::listCombineGather(claim, minEqOp<label>());
+    Pstream::listCombineScatter(claim);
+
+    recvCells_.setSize(nProcs);
+    sendTo_.setSize(nProcs);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        recvCells_[q].clear();
+        sendTo_[q].clear();
+        for (label k = offset[q]; k < offset[q + 1]; ++k)
+        {
+            if (q != me && claim[k] == me) recvCells_[q].append(found[k]);
+        }
+    }
+    forAll(remoteX_, k)
+    {
+        const label q = claim[offset[me] + k];
+        if (q < nProcs)
+        {
+            sendTo_[q].append(k);
+        }
+        else
+        {
+            // In no processor's mesh: back to the particle's own cell
+            weights_[offsets_[remoteOf_[k]]] += remoteW_[k];
+        }
+    }
+    remoteX_.clear();
+}
+
+
+template<class Type>
+void Foam::voidFractionModel::spreadRemote(const Type* q, Field<Type>& f) const
+{
+    using namespace dem;
+    const label nProcs = Pstream::nProcs();
+    std::vector<std::vector<char>> out(nProcs);
+    for (label p = 0; p < nProcs; ++p)
+    {
+        for (const label k : sendTo_[p])
+        {
+            byteExchange::append(out[p], Type(remoteW_[k]*q[remoteOf_[k]]));
+        }
+    }
+    const std::vector<std::vector<char>> in(byteExchange::exchange(out));
+    for (label p = 0; p < nProcs; ++p)
+    {
+        if (p == Pstream::myProcNo()) continue;
+        const char* pos = in[p].data();
+        for (const label c : recvCells_[p])
+        {
+            f[c] += byteExchange::take<Type>(pos);
+        }
+    }
+}
+
+
+template<class Type>
+void Foam::voidFractionModel::spreadAll
+(
+    const Type* q,
+    GeometricField<Type, fvPatchField, volMesh>& out
+) const
+{
+    // out[k] = sum_i w_ik q_i / V_k over the CSR weights (and the shares
+    // of particles of other processors)
+    Field<Type>& f = out.primitiveFieldRef();
+    f = Zero;
+    const label n = offsets_.size() - 1;
+    for (label i = 0; i < n; ++i)
+    {
+        for (label k = offsets_[i]; k < offsets_[i+1]; ++k)
+        {
+            f[cells_[k]] += weights_[k]*q[i];
+        }
+    }
+    if (Pstream::parRun())
+    {
+        spreadRemote(q, f);
+    }
+    f /= out.mesh().V().field();
+    out.correctBoundaryConditions();
+}
+
+
 void Foam::voidFractionModel::alphaP(volScalarField& alphaP) const
 {
-    spreadCSR(offsets_, cells_, weights_, volumes_.cdata(), alphaP);
+    spreadAll(volumes_.cdata(), alphaP);
 }
 
 
@@ -144,7 +243,7 @@ void Foam::voidFractionModel::spread
     volScalarField& perVolume
 ) const
 {
-    spreadCSR(offsets_, cells_, weights_, perParticle, perVolume);
+    spreadAll(perParticle, perVolume);
 }
 
 
@@ -154,7 +253,7 @@ void Foam::voidFractionModel::spread
     volVectorField& perVolume
 ) const
 {
-    spreadCSR(offsets_, cells_, weights_, perParticle, perVolume);
+    spreadAll(perParticle, perVolume);
 }
 
 

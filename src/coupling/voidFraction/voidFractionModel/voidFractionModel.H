@@ -29,11 +29,15 @@ Description
     spread() may then be called any number of times (the particle order
     must not change in between).
 
-    Parallel: the spreading is local to the processor (weights on cells of
-    the processor's own mesh only; a satellite point or kernel cell across
-    a processor boundary gives its share back to the particle's cell, as
-    for a wall). Contributions across processor boundaries come with a
-    later issue.
+    Parallel: a model may give a share of a particle at a point outside
+    this processor's mesh (appendRemote, used by divided for its satellite
+    points): weights() finds the processor and cell holding every such
+    point (collective), and alphaP() and spread() send the shares there,
+    so the fields equal the serial ones to round-off whatever the
+    decomposition (tests/parallel/voidFraction). A point in no processor's
+    mesh gives its share back to the particle's cell. The kernel model's
+    cells are this processor's (a kernel across a processor boundary is
+    cut there and renormalised, as at a wall).
 
     Available models: centre, divided, kernel (see their headers).
 
@@ -121,6 +125,47 @@ protected:
             cells_.append(celli);
             weights_.append(w);
         }
+
+        //- In a parallel run, append a weight w at a point x outside this
+        //- processor's mesh to the current particle: it goes to the cell of
+        //- the processor that holds x, or back to the particle's own cell
+        //- (its first entry) if no processor does (x beyond a wall)
+        void appendRemote(const point& x, const scalar w)
+        {
+            remoteOf_.append(particle_);
+            remoteX_.append(x);
+            remoteW_.append(w);
+        }
+
+private:
+
+    // Shares on other processors (parallel)
+
+        //- The particle weights() is at
+        label particle_ = 0;
+        //- Particle, point and weight of each share on another processor
+        DynamicList<label> remoteOf_;
+        DynamicList<point> remoteX_;
+        DynamicList<scalar> remoteW_;
+        //- The shares sent to each processor, in order
+        List<DynamicList<label>> sendTo_;
+        //- The cells here of the shares each processor sends, in its order
+        List<DynamicList<label>> recvCells_;
+
+        //- Find the processor and cell of every share (collective)
+        void resolveRemote();
+
+        //- Add the shares of q on other processors, and those of the other
+        //- processors' particles here, to f (collective)
+        template<class Type>
+        void spreadRemote(const Type* q, Field<Type>& f) const;
+
+        template<class Type>
+        void spreadAll
+        (
+            const Type* q,
+            GeometricField<Type, fvPatchField, volMesh>& out
+        ) const;
 
 public:
 
