@@ -401,22 +401,58 @@ void Foam::demCaseFunctions::checkTimeSteps()
             << runTime.endTime().value() << " after the start time "
             << runTime.startTime().value() << exit(FatalIOError);
     }
-    // A coupled run sub-cycles each fluid step in equal DEM steps
-    // (demCloud::subCycle): any deltaT works there
-    if (demDict_.getOrDefault<word>("gasCoupling", "none") != "none") return;
-    // A restarted engine keeps its saved step (exact restart)
-    if (!(cloud_.deltaT() > 0)) cloud_.setTimeStep();
-    const scalar dt = cloud_.deltaT();
+    // The fluid step is the coupling interval, at least one DEM step: a
+    // granular run (none) steps the DEM to the end of each fluid step (a
+    // longer DEM step would leave fluid steps without a DEM step); a
+    // coupled run sub-cycles ceil(deltaT/dtDEM) >= 1 equal steps, which
+    // would cut the DEM step below its limit
+    const bool coupled =
+        demDict_.getOrDefault<word>("gasCoupling", "none") != "none";
+    scalar dt = 0;
+    if (coupled)
+    {
+        dt = cloud_.stepLimit();
+    }
+    else
+    {
+        // A restarted engine keeps its saved step (exact restart)
+        if (!(cloud_.deltaT() > 0)) cloud_.setTimeStep();
+        dt = cloud_.deltaT();
+    }
+    const dictionary& cd = runTime.controlDict();
     if (dt > deltaT*(1 + 1e-9))
     {
-        FatalIOErrorInFunction(runTime.controlDict())
+        FatalIOErrorInFunction(cd)
             << "The DEM time step " << dt << " s (collision time "
             << cloud_.collisionTime() << " s) is larger than the fluid "
-            << "deltaT " << deltaT << " s, the interval the DEM sub-cycles "
-            << "to: the DEM would overshoot every fluid step." << nl
-            << "    Make deltaT at least " << dt << " s, or check the "
+            << "deltaT " << deltaT << " s, the interval the DEM "
+            << (coupled ? "sub-cycles in ceil(deltaT/dtDEM) >= 1 steps: "
+                          "the DEM step would be cut below its limit."
+                        : "sub-cycles to: the DEM would overshoot every "
+                          "fluid step.")
+            << nl << "    Make deltaT at least " << dt << " s, or check the "
             << "particle sizes, densities and stiffnesses in demProperties"
+            << (coupled ? " (or ask for the shorter step: timeStep <= deltaT)"
+                        : "")
             << exit(FatalIOError);
+    }
+    if (coupled && cd.getOrDefault<bool>("adjustTimeStep", false))
+    {
+        // vansCoupling::setDeltaT keeps the fluid step in [dtDEM, maxDeltaT]
+        const scalar maxDeltaT = cd.getOrDefault<scalar>("maxDeltaT", GREAT);
+        if (!(cd.getOrDefault<scalar>("maxCo", 0) > 0) || maxDeltaT < dt)
+        {
+            FatalIOErrorInFunction(cd)
+                << "adjustTimeStep: maxCo must be given and positive, and "
+                << "maxDeltaT " << maxDeltaT << " s at least the DEM step "
+                << dt << " s (the adjusted deltaT stays between them: a "
+                << "fluid step is at least one DEM step)" << exit(FatalIOError);
+        }
+    }
+    if (coupled)
+    {
+        Info<< "DEM step limit " << dt << " s: " << label(std::ceil(deltaT/dt*(1 - 1e-12)))
+            << " sub-steps per fluid step of " << deltaT << " s" << nl << endl;
     }
 }
 

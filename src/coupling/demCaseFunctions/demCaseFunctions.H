@@ -120,8 +120,11 @@ public:
     static void check(const dictionary& demDict);
 
     //- FatalIOError unless deltaT > 0, endTime > startTime and the DEM
-    //- step fits in deltaT (the DEM sub-cycles to each fluid step); call
-    //- once the particles of the start are in the cloud
+    //- step fits in deltaT, in every gasCoupling mode: the fluid step is
+    //- at least one DEM step (none: the DEM steps to the end of each fluid
+    //- step; coupled: it sub-cycles ceil(deltaT/dtDEM) >= 1 equal steps,
+    //- and an adjustable deltaT needs maxCo > 0 and maxDeltaT >= dtDEM);
+    //- call once the particles of the start are in the cloud
     void checkTimeSteps();
 
     //- Write a checkpoint of the current time

@@ -1,4 +1,5 @@
 #include "meshPatchResolver.H"
+#include "demDictRead.H"
 #include "SubField.H"
 #include <algorithm>
 
@@ -138,6 +139,7 @@ Foam::dictionary Foam::meshPatchResolver::resolve
             if (!e.isDict() || !e.dict().isDict("patch")) continue;
             dictionary& pd = e.dict().subDict("patch");
             if (pd.getOrDefault<word>("type", "") != "meshPatch") continue;
+            dem::checkKeywords(pd, wordList({"type", "patch"}));
             point c;
             vector n;
             const label patchi = planarPatch(pd.get<word>("patch"), pd, c, n);

@@ -316,14 +316,21 @@ Foam::label Foam::dem::demCloud::evolve(const scalar deltaT)
 }
 
 
-Foam::label Foam::dem::demCloud::subCycle(const scalar deltaT)
+Foam::scalar Foam::dem::demCloud::stepLimit()
 {
     if (dtLimit_ <= 0)
     {
         setTimeStep();
         dtLimit_ = dt_;
     }
-    const label nSteps = max(1, label(std::ceil(deltaT/dtLimit_*(1 - 1e-12))));
+    return dtLimit_;
+}
+
+
+Foam::label Foam::dem::demCloud::subCycle(const scalar deltaT)
+{
+    const scalar limit = stepLimit();
+    const label nSteps = max(1, label(std::ceil(deltaT/limit*(1 - 1e-12))));
     dt_ = deltaT/nSteps;
     for (label s = 0; s < nSteps; ++s)
     {

@@ -283,6 +283,11 @@ public:
 
         scalar deltaT() const { return dt_; }
 
+        //- The limit of the DEM step that subCycle keeps to (timeStep, or
+        //- the collision time over collisionTimeRatio), fixed at its
+        //- first use
+        scalar stepLimit();
+
     // Evolution
 
         //- Add a particle of a phase; returns its index

@@ -3,6 +3,7 @@
 #include "outletModel.H"
 #include "OStringStream.H"
 #include "wall.H"
+#include "demDictRead.H"
 
 Foam::dem::domainGuard::domainGuard
 (
@@ -20,7 +21,9 @@ Foam::dem::domainGuard::domainGuard
     nWarnings_(0),
     nChecked_(0),
     nPresent_(particles.nOwned()),
-    inside_()
+    inside_(),
+    wallActive_(),
+    exempt_()
 {
     for (direction c = 0; c < 3; ++c)
     {
@@ -101,10 +104,76 @@ Foam::label Foam::dem::domainGuard::removeLost
 }
 
 
+void Foam::dem::domainGuard::updateWalls(demCloud& cloud)
+{
+    const PtrList<wall>& walls = cloud.walls();
+    const particleStore& p = cloud.particles();
+    const scalar t = cloud.time();
+    if (wallActive_.size() != size_t(walls.size()))
+    {
+        wallActive_.assign(walls.size(), -1);
+        exempt_.assign(walls.size(), {});
+    }
+    forAll(walls, k)
+    {
+        const wall& w = walls[k];
+        if (!w.oneSided()) continue;
+        const bool on = w.active(t);
+        if (!on)
+        {
+            exempt_[k].clear();
+        }
+        else if (wallActive_[k] != 1)
+        {
+            // Switched on since the last check: the particles checked so
+            // far that are behind it stay; at the first check, only a
+            // wall switched on before the start (a restart) exempts, and
+            // only the particles present at the start
+            const bool first = wallActive_[k] < 0;
+            const label n =
+                first
+              ? (w.activeFrom() > -unbounded && w.activeFrom() < t ? nPresent_ : 0)
+              : min(nChecked_, p.nOwned());
+            for (label i = 0; i < n; ++i)
+            {
+                if (w.behind(p.x()[i], 0.5*p.d()[i])) exempt_[k].insert(p.id()[i]);
+            }
+        }
+        wallActive_[k] = on;
+    }
+}
+
+
+const Foam::dem::wall* Foam::dem::domainGuard::behindWall
+(
+    const demCloud& cloud,
+    const label i
+) const
+{
+    const particleStore& p = cloud.particles();
+    const PtrList<wall>& walls = cloud.walls();
+    forAll(walls, k)
+    {
+        const wall& w = walls[k];
+        if
+        (
+            wallActive_[k] == 1
+         && w.behind(p.x()[i], 0.5*p.d()[i])
+         && !exempt_[k].count(p.id()[i])
+        )
+        {
+            return &w;
+        }
+    }
+    return nullptr;
+}
+
+
 void Foam::dem::domainGuard::preStep(demCloud& cloud)
 {
     const particleStore& p = cloud.particles();
     const scalar t = cloud.time();
+    updateWalls(cloud);
     DynamicList<label> prims;
     DynamicList<wallContactPoint> touching;
     for (label i = nChecked_; i < p.nOwned(); ++i)
@@ -122,6 +191,18 @@ void Foam::dem::domainGuard::preStep(demCloud& cloud)
                 << nl << "    An injection's fill region or inflow slab, or "
                 << "the initialPacking offset, lies partly or wholly "
                 << "outside the domain" << exit(FatalError);
+        }
+        if (const wall* w = behindWall(cloud, i))
+        {
+            FatalErrorInFunction
+                << "Particle id " << label(p.id()[i]) << " ("
+                << cloud.materials().name(p.phase()[i]) << ", d "
+                << p.d()[i] << " m) was placed at " << x << " at t = " << t
+                << " s, wholly behind plane wall " << w->name() << " (on "
+                << "the side its normal points away from, outside the "
+                << "domain)" << nl << "    An injection's fill region or "
+                << "inflow slab, or the initialPacking offset, lies on the "
+                << "wrong side of the wall" << exit(FatalError);
         }
         if (i < nPresent_) continue;
         const scalar r = 0.5*p.d()[i];
@@ -159,5 +240,22 @@ void Foam::dem::domainGuard::postStep(demCloud& cloud)
         [&](label i) { return !box_.contains(p.x()[i]); },
         where_
     );
+    updateWalls(cloud);
+    const PtrList<wall>& walls = cloud.walls();
+    forAll(walls, k)
+    {
+        const wall& w = walls[k];
+        if (wallActive_[k] != 1) continue;
+        const std::unordered_set<particleStore::idType>& ex = exempt_[k];
+        removeLost
+        (
+            cloud,
+            [&](label i)
+            {
+                return w.behind(p.x()[i], 0.5*p.d()[i]) && !ex.count(p.id()[i]);
+            },
+            "the domain through plane wall " + w.name()
+        );
+    }
     nChecked_ = p.nOwned();
 }

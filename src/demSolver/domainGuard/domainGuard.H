@@ -16,14 +16,22 @@ Description
     (time, count, the first few ids, phases and positions, the total so
     far); after maxWarnings warnings only the summary counts them.
 
+    A one-sided wall (a plane) bounds the domain too: after every DEM step
+    a particle wholly behind an active plane wall (its centre at least its
+    radius behind it: no contact pushes it back, e.g. one pushed through a
+    too soft wall) is lost in the same way. Particles that are already
+    behind a plane wall when it becomes active (activeFrom) are not:
+    they are exempt until it is deactivated (a restart after activeFrom
+    exempts the particles behind it at the restart).
+
     Before every step, each particle placed since the last step (by an
-    injection, initialPacking or a restart) must be inside the domain and
-    clear of every active wall (particles present when the guard is set
-    up, from initialPacking or a restart, are checked against the domain
-    only), else a FatalError names it and its
-    position: a fill region, an inflow slab or a packing offset that lies
-    partly outside the domain or across a wall is an input error, not a
-    loss.
+    injection, initialPacking or a restart) must be inside the domain, not
+    wholly behind an active plane wall, and clear of every active wall
+    (particles present when the guard is set up, from initialPacking or a
+    restart, are not checked for wall contact: a settled bed touches its
+    walls), else a FatalError names it and its position: a fill region, an
+    inflow slab or a packing offset that lies partly outside the domain,
+    behind a plane wall or across a wall is an input error, not a loss.
 
     The guard exists if demProperties has a domain box; dpmHopperFoam
     gives it the mesh's bounding box when demProperties has none.
@@ -47,8 +55,10 @@ SourceFiles
 #include "cloudFunction.H"
 #include "massLedger.H"
 #include "boundBox.H"
+#include "particleStore.H"
 #include <functional>
 #include <memory>
+#include <unordered_set>
 #include <vector>
 
 namespace Foam
@@ -57,6 +67,7 @@ namespace dem
 {
 
 class outletModel;
+class wall;
 
 class domainGuard
 :
@@ -86,6 +97,22 @@ class domainGuard
 
     //- The application's inside test of a point (a mesh), if any
     std::function<bool(const point&)> inside_;
+
+    //- Per wall: active at the last check (-1: not yet checked)
+    std::vector<int> wallActive_;
+
+    //- Per wall: ids of the particles that were behind it when it became
+    //- active (not lost while it stays active)
+    std::vector<std::unordered_set<particleStore::idType>> exempt_;
+
+    //- Exempt the particles behind the one-sided walls that became active
+    //- since the last check; particles below nPresent also behind those
+    //- active at the start that have a finite activeFrom (a restart)
+    void updateWalls(demCloud& cloud);
+
+    //- The active one-sided wall that particle i is wholly behind (and
+    //- not exempt from), or nullptr
+    const wall* behindWall(const demCloud& cloud, const label i) const;
 
 public:
 
@@ -129,11 +156,12 @@ public:
 
     //- FatalError if a particle placed since the last check (by an
     //- injection, initialPacking or a restart) is outside the domain (the
-    //- box or the inside test) or overlaps an active wall, unless an
-    //- outlet claims it
+    //- box or the inside test), wholly behind an active plane wall or
+    //- overlaps an active wall, unless an outlet claims it
     virtual void preStep(demCloud& cloud);
 
-    //- Remove the particles outside the box
+    //- Remove the particles outside the box or wholly behind an active
+    //- plane wall
     virtual void postStep(demCloud& cloud);
 };
 

@@ -76,7 +76,26 @@ Foam::scalarList Foam::psdModels::fromFile::readDiameters
 )
 {
     const fileName given(dict.get<fileName>("file"));
-    if (given.hasExt("h5") || given.hasExt("hdf5"))
+    const bool hdf5 = given.hasExt("h5") || given.hasExt("hdf5");
+    // The entries of the other format would be ignored: an error
+    for
+    (
+        const word k
+      : hdf5 ? wordList({"column", "header", "separator"})
+             : wordList({"dataset", "phase"})
+    )
+    {
+        if (dict.found(k))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << k << "' in dictionary " << dict.name()
+                << " does not apply to " << (hdf5 ? "an HDF5" : "a CSV")
+                << " file " << given << ": an HDF5 file (.h5, .hdf5) takes "
+                << "'dataset' and 'phase', a CSV file 'column', 'header' "
+                << "and 'separator'" << nl << exit(FatalIOError);
+        }
+    }
+    if (hdf5)
     {
         return readHdf5Diameters(dict);
     }

@@ -40,8 +40,8 @@ Description
     HDF5 files (.h5, .hdf5), e.g. a DEM checkpoint (doc/fileFormats.md):
     the float64 one-dimensional dataset \c dataset (default /particles/d);
     with \c phase, only the entries whose <group>/phase index names that
-    phase in /phases/name. \c column, \c header, \c separator are not
-    used.
+    phase in /phases/name. \c column, \c header, \c separator given for
+    an HDF5 file, or \c dataset, \c phase for a CSV file, are errors.
 
 Usage
     \table

@@ -63,6 +63,8 @@ Usage
         type     | Model name: fixed, uniform, normal, logNormal, tabulated, fromFile | yes |
         basis    | Basis of the given distribution: number or mass | no | number
     \endtable
+    An entry that the selected model does not know (a typo) is an error
+    naming it, the dictionary and the nearest known keyword.
 
     Example (sub-dictionary of the DEM insertion):
     \verbatim

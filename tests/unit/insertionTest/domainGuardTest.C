@@ -247,6 +247,14 @@ TEST(domainGuard, placementOutsideOrAcrossAWallIsAnError)
         "  phases { coarse { U (0 0 0.5); massFlowRate 0.5; } } } }"
     );
     EXPECT_NE(msg.find("points away"), std::string::npos) << msg;
+    // A fill region wholly behind the floor (inside the domain box)
+    msg = errorOfRun
+    (
+        "injection { bed { type fillRegion; seed 1;"
+        "  region { type box; min (0.01 0.01 0.001); max (0.09 0.09 0.015); }"
+        "  phases { coarse { number 20; } } } }"
+    );
+    EXPECT_NE(msg.find("wholly behind plane wall floor"), std::string::npos) << msg;
     // A fill region smaller than one particle
     msg = errorOfRun
     (
@@ -255,4 +263,70 @@ TEST(domainGuard, placementOutsideOrAcrossAWallIsAnError)
         "  phases { coarse { volumeFraction 0.5; } } } }"
     );
     EXPECT_NE(msg.find("less than half a particle"), std::string::npos) << msg;
+}
+
+
+TEST(domainGuard, behindAPlaneWallIsLostActivationExempts)
+{
+    // Domain box reaching far below the floor: only the plane wall can
+    // find a particle that went through it. shelf: a plane at z = 0.05
+    // that appears at t = 1e-3 above a particle at rest
+    const std::string walls =
+        "walls { floor { type plane; point (0 0 0.02); normal (0 0 1);"
+        "  material steel; }"
+        " shelf { type plane; point (0 0 0.05); normal (0 0 1);"
+        "  material steel; activeFrom 1e-3; } }";
+    const dictionary dict
+    (
+        demTest::dictFrom
+        (
+            materials("domain { min (0 0 -1); max (0.1 0.1 0.1); }" + walls)
+        )
+    );
+    dem::demCloud cloud(dict, Zero);
+    // 0: below the shelf (exempt when it appears); 1: above both walls;
+    // 2: fast towards the floor: the soft floor (kn 10 N/m) cannot stop
+    // it, it ends wholly behind it and is lost
+    cloud.addParticle(point(0.05, 0.05, 0.03), Zero, 3e-3, 1);
+    cloud.addParticle(point(0.05, 0.05, 0.08), Zero, 3e-3, 1);
+    cloud.addParticle(point(0.02, 0.02, 0.025), vector(0, 0, -20), 3e-3, 1);
+    const dem::particleStore& p = cloud.particles();
+    const dem::particleStore::idType fast = p.id()[2];
+    auto ledger = dem::insertionManager::addFunctions
+    (
+        cloud, dict, fileName::null, tempDir()
+    );
+    while (cloud.time() < 5e-3)
+    {
+        cloud.step();
+        for (label i = 0; i < p.nOwned(); ++i)
+        {
+            // Never kept wholly behind the floor
+            EXPECT_GT(p.x()[i].z(), 0.02 - 1.5e-3) << "step " << cloud.stepIndex();
+        }
+        EXPECT_TRUE(ledger->balanced(p));
+    }
+    ASSERT_LT(20*cloud.deltaT(), 0.02) << "the fast particle must not jump past z = 0";
+    EXPECT_EQ(p.nOwned(), 2);
+    EXPECT_EQ(ledger->nLost(1), 1);
+    for (label i = 0; i < p.nOwned(); ++i) EXPECT_NE(p.id()[i], fast);
+    EXPECT_TRUE(ledger->events().empty());
+
+    // A particle present at the start (a packing) behind the floor
+    dem::demCloud c2(dict, Zero);
+    c2.addParticle(point(0.05, 0.05, 0.01), Zero, 3e-3, 1);
+    dem::insertionManager::addFunctions(c2, dict, fileName::null, tempDir());
+    try
+    {
+        c2.step();
+        FAIL() << "no error for a particle placed behind the floor";
+    }
+    catch (const Foam::error& e)
+    {
+        EXPECT_NE
+        (
+            std::string(e.message()).find("wholly behind plane wall floor"),
+            std::string::npos
+        ) << e.message();
+    }
 }

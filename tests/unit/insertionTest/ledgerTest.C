@@ -228,6 +228,50 @@ TEST(badInput, misspeltModelKeywordsNameNearest)
         {
             "walls { w { type plane; point (0 0 0); normal (0 0 1);"
             " material steel; activeUnitl 1; } }", "activeUntil"
+        },
+        // Region, inflow patch, stage and size distribution dictionaries
+        {
+            "injection { b { type fillRegion;"
+            " region { type box; min (0 0 0); maks (1 1 1); }"
+            " phases { fines { number 3; } } } }", "max"
+        },
+        {
+            "injection { b { type fillRegion;"
+            " region { type cylinder; point1 (0 0 0); point2 (0 0 1);"
+            " raduis 0.1; } phases { fines { number 3; } } } }", "radius"
+        },
+        {
+            "outlets { o { type outsideRegion;"
+            " region { type box; minn (0 0 0); max (1 1 1); } } }", "min"
+        },
+        {
+            "injection { f { type massInflow;"
+            " patch { type disc; centre (0 0 0.1); normal (0 0 -1); radus 0.01; }"
+            " phases { fines { U (0 0 -1); alpha 0.1; totalMass 1; } } } }",
+            "radius"
+        },
+        {
+            "injection { f { type massInflow;"
+            " patch { type polygon; point ((0 0 0) (1 0 0) (0 1 0)); }"
+            " phases { fines { U (0 0 1); alpha 0.1; totalMass 1; } } } }",
+            "points"
+        },
+        {
+            "injection { b { type fillRegion; stages ("
+            " { region { type box; min (0 0 0); max (1 1 1); }"
+            "   phases { fines { number 3; } } Uo (0 0 -1); } ); } }", "U"
+        },
+        {
+            "injection { b { type fillRegion; stages ("
+            " { region { type box; min (0 0 0); max (1 1 1); }"
+            "   phases { fines { nubmer 3; } } } ); } }", "number"
+        },
+        {
+            "injection { b { type fillRegion;"
+            " region { type box; min (0 0 0); max (1 1 1); }"
+            " phases { fines { number 3;"
+            "  sizeDistribution { type fixed; diamter 1e-3; } } } } }",
+            "diameter"
         }
     };
     for (const auto& c : cases)
@@ -238,5 +282,37 @@ TEST(badInput, misspeltModelKeywordsNameNearest)
             msg.find("did you mean '" + std::string(c.nearest) + "'"),
             std::string::npos
         ) << c.text << ": " << msg;
+    }
+}
+
+
+TEST(badInput, stagesWithRegionOrPhases)
+{
+    // Stages replace the single stage: a region or phases beside them
+    // would be ignored, so it is an error
+    const dictionary dict
+    (
+        demTest::dictFrom
+        (
+            materials
+            (
+                "injection { b { type fillRegion;"
+                " region { type box; min (0 0 0); max (1 1 1); }"
+                " stages ( { region { type box; min (0 0 0); max (1 1 1); }"
+                "  phases { fines { number 3; } } } ); } }"
+            )
+        )
+    );
+    dem::demCloud cloud(dict, Zero);
+    try
+    {
+        dem::insertionManager::addFunctions(cloud, dict, tempDir(), tempDir());
+        FAIL() << "no error for stages beside a region";
+    }
+    catch (const Foam::error& e)
+    {
+        const std::string msg(e.message());
+        EXPECT_NE(msg.find("not both"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("'region'"), std::string::npos) << msg;
     }
 }

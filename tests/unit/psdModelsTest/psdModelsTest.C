@@ -958,6 +958,58 @@ TEST(psdModelBadInput, hdf5DatasetIsAQuotedPath)
 }
 
 
+TEST(psdModelBadInput, unknownKeywordsNameTheNearest)
+{
+    // Every model's entries are checked: a typo names itself and the
+    // nearest keyword of that model (the model's own default is not used)
+    const fileName csv = testDir().write("typo.csv", "d\n1e-3\n2e-3\n");
+    const fileName tab = testDir().write("typo.dat", "1e-3 0\n2e-3 1\n");
+    const struct { std::string text, typo, nearest; } cases[] =
+    {
+        {"type fixed; diamter 1e-3;", "diamter", "diameter"},
+        {"type fixed; diameter 1e-3; bsis mass;", "bsis", "basis"},
+        {
+            "type uniform; minDiameter 1e-3; maxDiameter 2e-3; maxDiamter 3e-3;",
+            "maxDiamter", "maxDiameter"
+        },
+        {
+            "type normal; mean 1.5e-3; standardDeviaton 1e-4;"
+            " minDiameter 1e-3; maxDiameter 2e-3;",
+            "standardDeviaton", "standardDeviation"
+        },
+        {
+            "type logNormal; muLn -6.5; sigmaln 0.1;"
+            " minDiameter 1e-3; maxDiameter 2e-3;",
+            "sigmaln", "sigmaLn"
+        },
+        {
+            "type tabulated; tabletype cdf; file \"" + tab + "\";",
+            "tabletype", "tableType"
+        },
+        {
+            "type fromFile; file \"" + csv + "\"; column d; seperator \",\";",
+            "seperator", "separator"
+        }
+    };
+    for (const auto& c : cases)
+    {
+        expectFatal(c.text, "Unknown entry '" + c.typo + "'");
+        expectFatal(c.text, "did you mean '" + c.nearest + "'");
+    }
+    // The entries of the other file format would be ignored: errors
+    expectFatal
+    (
+        "type fromFile; file \"" + csv + "\"; column d; dataset \"/particles/d\";",
+        "'dataset' in dictionary"
+    );
+    expectFatal
+    (
+        "type fromFile; file \"/nonexistent/c.h5\"; header true;",
+        "'header' in dictionary"
+    );
+}
+
+
 TEST(psdModelBadInput, selection)
 {
     expectFatal("type gaussian; diameter 1e-3;", "gaussian");

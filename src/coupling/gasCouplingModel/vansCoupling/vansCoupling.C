@@ -79,7 +79,8 @@ Foam::vansCoupling::vansCoupling
     gasGradP_(cloud.particles().addField<vector>("gasGradP", "Pa/m", 0)),
     gasY_(cloud.particles().addField<scalar>("gasY", "", 0, 1)),
     nClipped_(0),
-    nOutside_(0)
+    nOutside_(0),
+    floorWarned_(false)
 {
     cloud.addForce
     (
@@ -251,9 +252,21 @@ void Foam::vansCoupling::setDeltaT(Time& runTime) const
     const scalar dt = runTime.deltaTValue();
     const scalar factor = maxCo/(Co + SMALL);
     const scalar lambda = min(min(factor, 1 + 0.1*factor), 1.2);
-    // At least one DEM step per fluid step
-    const scalar newDt = max(min(lambda*dt, maxDeltaT), cloud_.deltaT());
+    // A fluid step is at least one DEM step (the step limit, not the last
+    // sub-step): below it the DEM step would be cut below its limit
+    const scalar dtDEM = cloud_.stepLimit();
+    const scalar newDt = max(min(lambda*dt, maxDeltaT), dtDEM);
     runTime.setDeltaT(newDt, false);
-    Info<< "    fluid deltaT " << newDt << " s, DEM step " << cloud_.deltaT()
+    Info<< "    fluid deltaT " << newDt << " s, DEM step limit " << dtDEM
         << " s" << endl;
+    if (lambda*dt < dtDEM && !floorWarned_)
+    {
+        floorWarned_ = true;
+        WarningInFunction
+            << "The Courant limit maxCo " << maxCo << " asks for a fluid "
+            << "deltaT of " << lambda*dt << " s, below the DEM step limit "
+            << dtDEM << " s: deltaT is kept at the DEM step (one DEM step "
+            << "per fluid step) and the gas Courant number may exceed maxCo"
+            << " (warned once)" << endl;
+    }
 }

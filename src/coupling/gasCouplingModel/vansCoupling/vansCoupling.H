@@ -68,7 +68,8 @@ Usage
     The case needs 0/U and 0/p (kinematic, [m^2/s^2]),
     constant/transportProperties (rho, nu) and a PIMPLE dictionary in
     system/fvSolution; controlDict's adjustTimeStep, maxCo and maxDeltaT
-    adjust the fluid step.
+    adjust the fluid step, kept at least the DEM step limit (one DEM step
+    per fluid step; a warning, once, if the Courant limit asks for less).
 
 SourceFiles
     vansCoupling.C
@@ -105,6 +106,8 @@ class vansCoupling
     label nClipped_;
     //- Particles outside the mesh (last locate)
     label nOutside_;
+    //- The Courant limit asked for a deltaT below the DEM step (warned)
+    mutable bool floorWarned_;
 
     //- Locate the particles and set the gas fraction
     void updateVoidFraction();

@@ -6,7 +6,10 @@ Description
     An infinite analytic plane through point with unit normal (normalised
     on input). Particles live on the side the normal points to; a sphere
     whose centre is within its radius of the plane (on either side) is in
-    contact and is pushed along the normal.
+    contact and is pushed along the normal. A sphere wholly behind the
+    plane (its centre at least its radius behind) feels no contact and is
+    outside the domain: dem::domainGuard refuses one placed there and
+    removes one that gets there as lost.
 
 Usage
     \table
@@ -52,6 +55,14 @@ public:
     );
 
     boundBox bounds() const override;
+
+    bool oneSided() const override { return true; }
+
+    //- The centre at least r behind the plane (signed distance <= -r)
+    bool behind(const point& c, const scalar r) const override
+    {
+        return ((c - displacement_ - p0_) & n_) <= -r;
+    }
 
     void findCandidates
     (

@@ -116,6 +116,7 @@ public:
     {
         return t >= activeFrom_ && t < activeUntil_;
     }
+    scalar activeFrom() const { return activeFrom_; }
     scalar activeUntil() const { return activeUntil_; }
 
     //- Advance the prescribed motion
@@ -137,6 +138,14 @@ public:
         const scalar range,
         DynamicList<label>& prims
     ) const = 0;
+
+    //- True if the wall has a side no particle can reach (a plane: the
+    //- side its normal points away from)
+    virtual bool oneSided() const { return false; }
+
+    //- True if the sphere (c, r) lies wholly on that side: no contact
+    //- pushes it back (only a oneSided wall has one)
+    virtual bool behind(const point&, const scalar) const { return false; }
 
     //- Append the contacts of a sphere (c, r) with the given primitives,
     //- one per touched feature (no double counting at edges and vertices)

@@ -1,4 +1,5 @@
 #include "inflowPatch.H"
+#include "demDictRead.H"
 
 Foam::autoPtr<Foam::dem::inflowPatch> Foam::dem::inflowPatch::New
 (
@@ -14,5 +15,9 @@ Foam::autoPtr<Foam::dem::inflowPatch> Foam::dem::inflowPatch::New
             << "Valid types: " << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
     }
+    wordList known({"type"});
+    if (patchType == "disc") known.append(wordList({"centre", "normal", "radius"}));
+    if (patchType == "polygon") known.append(word("points"));
+    checkKeywords(dict, known);
     return cstrIter()(dict);
 }

@@ -47,11 +47,32 @@ Foam::autoPtr<Foam::dem::injectionModel> Foam::dem::injectionModel::New
         return cstrIter()(name, dict, cloud, surfaceDir, ledger);
     }
     checkKeywords(dict, known);
-    if (dict.isDict("phases"))
+    auto checkPhases = [&perPhase](const dictionary& d)
     {
-        for (const entry& e : dict.subDict("phases"))
+        if (!d.isDict("phases")) return;
+        for (const entry& e : d.subDict("phases"))
         {
             if (e.isDict()) checkKeywords(e.dict(), perPhase);
+        }
+    };
+    checkPhases(dict);
+    if (modelType == "fillRegion" && dict.found("stages"))
+    {
+        // Stages replace the single stage's region and phases
+        for (const word k : {"region", "phases"})
+        {
+            if (dict.found(k))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Injection " << name << ": give either 'stages' or "
+                    << "'region' and 'phases', not both (entry '" << k
+                    << "' would be ignored)" << exit(FatalIOError);
+            }
+        }
+        for (const dictionary& sd : dict.get<List<dictionary>>("stages"))
+        {
+            checkKeywords(sd, wordList({"region", "phases", "U"}));
+            checkPhases(sd);
         }
     }
     return cstrIter()(name, dict, cloud, surfaceDir, ledger);

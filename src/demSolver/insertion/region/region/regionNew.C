@@ -1,4 +1,5 @@
 #include "region.H"
+#include "demDictRead.H"
 
 Foam::autoPtr<Foam::dem::region> Foam::dem::region::New
 (
@@ -15,5 +16,13 @@ Foam::autoPtr<Foam::dem::region> Foam::dem::region::New
             << "Valid types: " << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
     }
+    wordList known({"type"});
+    if (regionType == "box") known.append(wordList({"min", "max"}));
+    if (regionType == "cylinder")
+    {
+        known.append(wordList({"point1", "point2", "radius"}));
+    }
+    if (regionType == "triSurface") known.append(word("file"));
+    checkKeywords(dict, known);
     return cstrIter()(dict, surfaceDir);
 }
