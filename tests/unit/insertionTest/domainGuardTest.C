@@ -207,7 +207,12 @@ TEST(domainGuard, placementOutsideOrAcrossAWallIsAnError)
         "  region { type box; min (0.01 0.01 0.01); max (0.09 0.09 0.05); }"
         "  phases { coarse { number 200; } } } }"
     );
-    EXPECT_NE(msg.find("overlapping wall floor"), std::string::npos) << msg;
+    // (its first particle that is overlapping, or wholly behind, the floor)
+    EXPECT_TRUE
+    (
+        msg.find("overlapping wall floor") != std::string::npos
+     || msg.find("wholly behind plane wall floor") != std::string::npos
+    ) << msg;
     // An inflow slab across the floor: the disc at z = 0.021, slab above
     // it, particles of radius 1.5 mm reach below z = 0.0225; and a lid
     // through the middle of the slab (z 0.05 to 0.056)
