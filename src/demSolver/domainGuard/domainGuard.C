@@ -242,11 +242,18 @@ void Foam::dem::domainGuard::postStep(demCloud& cloud)
     );
     updateWalls(cloud);
     const PtrList<wall>& walls = cloud.walls();
+    DynamicList<label> behind;
     forAll(walls, k)
     {
         const wall& w = walls[k];
         if (wallActive_[k] != 1) continue;
         const std::unordered_set<particleStore::idType>& ex = exempt_[k];
+        // One tight pass; the removal pass only when a particle is behind
+        behind.clear();
+        w.findBehind(p.x(), p.d(), p.nOwned(), behind);
+        bool any = false;
+        for (const label i : behind) any = any || !ex.count(p.id()[i]);
+        if (!any) continue;
         removeLost
         (
             cloud,

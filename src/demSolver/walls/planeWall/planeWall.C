@@ -40,6 +40,23 @@ Foam::boundBox Foam::dem::planeWall::bounds() const
 }
 
 
+void Foam::dem::planeWall::findBehind
+(
+    const point* c,
+    const scalar* d,
+    const label n,
+    DynamicList<label>& out
+) const
+{
+    // s = (c - displacement - p0) & n <= -d/2, as behind()
+    const point o(displacement_ + p0_);
+    for (label i = 0; i < n; ++i)
+    {
+        if (((c[i] - o) & n_) <= -0.5*d[i]) out.append(i);
+    }
+}
+
+
 void Foam::dem::planeWall::findCandidates
 (
     const point& c,

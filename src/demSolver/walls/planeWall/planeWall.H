@@ -64,6 +64,14 @@ public:
         return ((c - displacement_ - p0_) & n_) <= -r;
     }
 
+    void findBehind
+    (
+        const point* c,
+        const scalar* d,
+        const label n,
+        DynamicList<label>& out
+    ) const override;
+
     void findCandidates
     (
         const point& c,

@@ -147,6 +147,17 @@ public:
     //- pushes it back (only a oneSided wall has one)
     virtual bool behind(const point&, const scalar) const { return false; }
 
+    //- Append the indices of the spheres (c[i], d[i]/2), i < n, that lie
+    //- wholly behind the wall (one pass over all particles)
+    virtual void findBehind
+    (
+        const point*,
+        const scalar*,
+        const label,
+        DynamicList<label>&
+    ) const
+    {}
+
     //- Append the contacts of a sphere (c, r) with the given primitives,
     //- one per touched feature (no double counting at edges and vertices)
     virtual void contacts
