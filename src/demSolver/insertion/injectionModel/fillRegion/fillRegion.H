@@ -38,7 +38,8 @@ Usage
         phases      | per-phase targets (single stage)     | yes*     |
         stages      | list of stage dictionaries with region, phases, U | yes* |
     \endtable
-    (*) either region and phases, or stages. Per phase: exactly one of
+    (*) either region and phases, or stages (both is an error; a stage
+    knows region, phases and U only). Per phase: exactly one of
     mass [kg] (> 0), number (>= 1), volumeFraction (0 < alpha < 1);
     optional sizeDistribution overriding the phase's one.
 
