@@ -87,6 +87,15 @@ Foam::vansGas::vansGas(const fvMesh& mesh, const vector& g)
         dimensionedScalar("one", dimless, 1.0),
         zeroGradientFvPatchScalarField::typeName
     ),
+    alphaPhi_
+    (
+        IOobject
+        (
+            "alphaPhi0", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE
+        ),
+        fvc::interpolate(alpha_)*phi_
+    ),
     Ksl_
     (
         IOobject
@@ -126,6 +135,7 @@ Foam::vansGas::vansGas(const fvMesh& mesh, const vector& g)
             << " (dimensions [0 2 -2 0 0 0 0])" << exit(FatalError);
     }
     alpha_.oldTime();
+    alphaPhi_.oldTime();
     setRefCell(p_, pimple_.dict(), pRefCell_, pRefValue_);
     mesh_.setFluxRequired(p_.name());
 }
@@ -148,10 +158,21 @@ void Foam::vansGas::solve()
     const surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);
     const volScalarField alphaNu("alphaNu", alpha*nu_);
 
-    // Exchange: -Ksl/rho (U - U*) - Fp/rho; the explicit part as a force
-    // field on the fluxes (as the pressure gradient), the implicit in A
+    // Exchange: -Ksl/rho (U - U*) - Fp/rho. Ksl U is implicit in A and
+    // Ksl U* goes with it into H, so that at U = U* the two cancel on the
+    // faces as in the cells; Fp and gravity act on the faces as the
+    // pressure gradient does (rAUf times the face value): in a steady bed
+    // the face pressure gradient is then the face value of the force, and
+    // the pressure drop over a column is the force the gas exchanged.
+    // (rAU*Fp interpolated instead loses the drag of the half cells at a
+    // jump of Ksl, a bed's edge: there rAU jumps by an order of magnitude.)
     const volScalarField KbyRho("KbyRho", Ksl_/rho_);
-    const volVectorField Fexplicit("Fexplicit", (Ksl_*Ustar_ - Fp_)/rho_);
+    const volVectorField KUstar("KUstar", KbyRho*Ustar_);
+    const surfaceScalarField FpbyRhof
+    (
+        "FpbyRhof",
+        fvc::interpolate(Fp_/rho_) & mesh_.Sf()
+    );
 
     while (pimple_.loop())
     {
@@ -169,7 +190,7 @@ void Foam::vansGas::solve()
         const surfaceScalarField rAUf("Dp", fvc::interpolate(rAU));
         const surfaceScalarField phiForces
         (
-            fvc::flux(rAU*Fexplicit) + rAUf*alphaf*(g_ & mesh_.Sf())
+            rAUf*(alphaf*(g_ & mesh_.Sf()) - FpbyRhof)
         );
 
         if (pimple_.momentumPredictor())
@@ -178,17 +199,29 @@ void Foam::vansGas::solve()
             (
                 UEqn
              ==
-                fvc::reconstruct(phiForces/rAUf - fvc::snGrad(p)*mesh_.magSf())
+                KUstar
+              + fvc::reconstruct(phiForces/rAUf - fvc::snGrad(p)*mesh_.magSf())
             );
         }
 
         while (pimple_.correct())
         {
-            const volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+            const volVectorField HbyA
+            (
+                constrainHbyA(rAU*(UEqn.H() + KUstar), U, p)
+            );
+            // The face value of alpha HbyA, the superficial velocity: in a
+            // steady flow through a jump of alpha (a bed's edge) the
+            // superficial flux is continuous and the interstitial velocity
+            // is not, so that its linear face value would differ from the
+            // flux and add a spurious pressure jump. The ddtCorr likewise.
             surfaceScalarField phiHbyA
             (
                 "phiHbyA",
-                fvc::flux(HbyA) + alphaf*rAUf*fvc::ddtCorr(U, phi)
+                (
+                    fvc::flux(alpha*HbyA)
+                  + rAUf*fvc::ddtCorr(alpha, U, alphaPhi_)
+                )/alphaf
             );
             if (p.needReference())
             {
@@ -219,6 +252,8 @@ void Foam::vansGas::solve()
             }
         }
     }
+
+    alphaPhi_ = alphaf*phi;
 
     // Continuity error of the gas: ddt(alpha) + div(alpha phi)
     const volScalarField contErr(fvc::ddt(alpha) + fvc::div(alphaf*phi));

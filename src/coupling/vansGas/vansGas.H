@@ -57,6 +57,9 @@ class vansGas
     volScalarField p_;
     surfaceScalarField phi_;
     volScalarField alpha_;
+    //- Superficial flux alpha_f phi of the last step (its old time is the
+    //- ddtCorr's)
+    surfaceScalarField alphaPhi_;
     volScalarField Ksl_;
     volVectorField Fp_;
     //- Gas velocity the particles saw (start of the step)
