@@ -11,7 +11,7 @@ Description
 Usage
     \table
         Property | Description                          | Required | Default
-        type     | discharge                            | yes      |
+        type     | discharge or bed                     | yes      |
     \endtable
     Example:
     \verbatim

@@ -28,5 +28,13 @@ Foam::autoPtr<Foam::dem::monitorModel> Foam::dem::monitorModel::New
             wordList({"type", "fines", "nSamples", "startTime", "writeInterval"})
         );
     }
+    if (modelType == "bed")
+    {
+        checkKeywords
+        (
+            dict,
+            wordList({"type", "origin", "direction", "fraction", "writeInterval"})
+        );
+    }
     return cstrIter()(name, dict, cloud, outputDir, ledger);
 }
