@@ -7,12 +7,18 @@ the ramp: after the start-up transient of the bed breaking loose, over
 several bubble or slug cycles) equals the bed's buoyant weight over the column area within 5 %; the packed-bed branch (U0 <= 0.6 Umf of Wen-Yu) is fitted
 with dp = a U0 + b U0^2 (Ergun's form), and its intersection with the
 plateau, the measured minimum fluidisation velocity, is within 10 % of
-Wen & Yu's Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7. Exit 1 on failure."""
+Wen & Yu's Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7. The gas's momentum
+balance: the pressure drop times the area equals the force the gas
+exchanged with the particles less their gas-weight buoyancy (formulation B:
+the particles' gas force is the drag plus rho V_p |g|; the log's "gas
+lost" per fluid step), on average over the packed branch and over the
+hold, within 1 %; and the exchange balances at every step (round-off).
+Exit 1 on failure."""
 import math
 import re
 import sys
 sys.path.insert(0, sys.argv[2] if len(sys.argv) > 2 else ".")
-from foamFields import latestTime, readField
+from foamFields import latestTime, momentumImbalance, readField
 
 case = sys.argv[1]
 rhoG, nu, g, d, rhoP = 1.2, 1.5e-5, 9.81, 1e-3, 2500.0
@@ -35,7 +41,23 @@ with open(f"{case}/postProcessing/pressure/0/p") as f:
         samples.append((t, URamp*min(t/tRamp, 1),
                         rhoG*(p0 - p1 - g*(z1 - z0))))
 
-n = len(readField(f"{case}/{latestTime(case)}/lagrangian/demCloud/d"))
+dEach = readField(f"{case}/{latestTime(case)}/lagrangian/demCloud/d")
+n = len(dEach)
+solidVolume = sum(math.pi*di**3/6 for di in dEach)
+
+# The gas force on the particles per fluid step [N]: "gas lost" [N s] of
+# the step ending at the time printed before it, over the fluid step
+dt = 1e-3                                    # system/controlDict deltaT
+lost = {}
+with open(f"{case}/log.dpmHopperFoam") as f:
+    t = None
+    for line in f:
+        m = re.match(r"^Time = ([0-9.e-]+)", line)
+        if m:
+            t = round(float(m.group(1)), 9)
+        m = re.search(r"gas lost \(\S+ \S+ ([^ )]+)\)", line)
+        if m and t is not None:
+            lost[t] = float(m.group(1))/dt
 weight = n*rhoP*math.pi*d**3/6*g*(1 - rhoG/rhoP)/area
 Ar = rhoG*(rhoP - rhoG)*g*d**3/mu**2
 UmfWY = (math.sqrt(33.7**2 + 0.0408*Ar) - 33.7)*mu/(rhoG*d)
@@ -52,6 +74,16 @@ r2 = sum(U**2*dp for U, dp in packed)
 det = s11*s22 - s12**2
 a, b = (r1*s22 - r2*s12)/det, (s11*r2 - s12*r1)/det
 Umf = (-a + math.sqrt(a*a + 4*b*plateau))/(2*b) if b > 0 else plateau/a
+def forceRatio(select):
+    """Mean pressure drop x area over mean exchanged force less buoyancy"""
+    pairs = [(dp*area, lost[round(t, 9)] - rhoG*g*solidVolume)
+             for t, U, dp in samples if select(t, U) and round(t, 9) in lost]
+    return (sum(p for p, _ in pairs)/sum(F for _, F in pairs), len(pairs))
+
+
+ratioPacked, nPacked = forceRatio(lambda t, U: 0 < U <= 0.6*UmfWY)
+ratioHold, nHold = forceRatio(lambda t, U: t >= tHold)
+imbalance, nSteps = momentumImbalance(f"{case}/log.dpmHopperFoam")
 errW = plateau/weight - 1
 errU = Umf/UmfWY - 1
 spread = max(plateauSamples) - min(plateauSamples)
@@ -63,7 +95,13 @@ print(f"fluidisation: plateau {plateau:.1f} Pa over {len(plateauSamples)} "
       f"{weight:.1f} Pa ({n} particles): error {100*errW:+.2f} %")
 print(f"fluidisation: Umf measured {Umf:.4f} m/s, Wen-Yu {UmfWY:.4f} m/s "
       f"(Ar {Ar:.0f}): error {100*errU:+.2f} %")
+print(f"fluidisation: pressure drop x area over exchanged force: packed "
+      f"bed {ratioPacked:.4f} ({nPacked} steps), hold {ratioHold:.4f} "
+      f"({nHold} steps); exchange imbalance {imbalance:.2e} over {nSteps} "
+      f"steps")
 ok = len(plateauSamples) > 20 and len(packed) > 20 and abs(errW) < 0.05 \
-    and abs(errU) < 0.10
+    and abs(errU) < 0.10 and nPacked > 20 and nHold > 20 \
+    and abs(ratioPacked - 1) < 0.01 and abs(ratioHold - 1) < 0.01 \
+    and nSteps > 0 and imbalance < 1e-9
 print("fluidisation:", "PASSED" if ok else "FAILED")
 sys.exit(0 if ok else 1)
