@@ -24,6 +24,15 @@ Description
     coefficient, U* the gas velocity the particles saw; at U = U* the gas
     loses exactly what the particles gained.
 
+    Face fluxes (the face force balance): K_sl U*/rho goes with the
+    implicit K_sl U/rho into H (they cancel on the faces as in the cells
+    at U = U*), f_p/rho and gravity are multiplied by the face 1/A as the
+    pressure gradient is, and alpha HbyA (the superficial velocity,
+    continuous through a jump of alpha) is interpolated, with the
+    ddtCorr of alpha U. In a steady flow the face pressure gradient is
+    then the face value of the force: the pressure drop over a bed is the
+    force the gas exchanged with the particles (doc/coupling.md 2.2).
+
     Fields: U [m/s] and p [m^2/s^2] read from the time directory (any
     OpenFOAM boundary conditions; fixedFluxPressure where the flux is
     given), phi (flux, read if present), and the written results alpha
