@@ -24,8 +24,8 @@ Description
     coefficient, U* the gas velocity the particles saw; at U = U* the gas
     loses exactly what the particles gained.
 
-    Face fluxes (the face force balance): K_sl U*/rho goes with the
-    implicit K_sl U/rho into H (they cancel on the faces as in the cells
+    Face fluxes (the face force balance): (K_sl/rho) U* goes with the
+    implicit (K_sl/rho) U into H (they cancel on the faces as in the cells
     at U = U*), f_p/rho and gravity are multiplied by the face 1/A as the
     pressure gradient is, and alpha HbyA (the superficial velocity,
     continuous through a jump of alpha) is interpolated, with the
