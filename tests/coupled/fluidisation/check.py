@@ -45,8 +45,11 @@ dEach = readField(f"{case}/{latestTime(case)}/lagrangian/demCloud/d")
 n = len(dEach)
 solidVolume = sum(math.pi*di**3/6 for di in dEach)
 
-# The gas force on the particles per fluid step [N]: "gas lost" [N s] of
-# the step ending at the time printed before it, over the fluid step
+# The gas force on the particles [N] of the gas state at time t: the
+# exchange ("gas lost" [N s], over the fluid step) of the step that starts
+# at t (printed after the "Time = t" line), whose drag is that of the gas
+# velocity of t frozen over the step. (The step ending at t lags the gas
+# of t by a step, 1-3 % of the drag while the inlet ramps.)
 dt = 1e-3                                    # system/controlDict deltaT
 lost = {}
 with open(f"{case}/log.dpmHopperFoam") as f:
