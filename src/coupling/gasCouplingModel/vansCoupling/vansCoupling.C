@@ -151,7 +151,7 @@ void Foam::vansCoupling::interpolateToParticles()
     const label* cell = particleLocator::cellField(p).data();
     // The interstitial velocity of the superficial fluxes: at a jump of the
     // drag (a bed's edge) the cell-centred U of the pressure-velocity
-    // coupling is off by tens of per cent, the fluxes conserve the flow
+    // coupling oscillates, the fluxes conserve the flow
     const volVectorField Uflux
     (
         "Uflux",

@@ -18,7 +18,7 @@ Description
          cell's Sauter mean, into particle fields, frozen over the step
          (gasParticleForce); the velocity is that of the fluxes,
          reconstruct(alpha_f phi)/alpha, not the cell-centred U, which
-         next to a jump of the drag (a bed's edge) is tens of per cent off;
+         oscillates next to a jump of the drag (a bed's edge);
       3. the DEM sub-cycles N equal steps to the end of the fluid step, N
          the fewest within the DEM step's limit (demCloud::subCycle); the
          gas force (drag law + the formulation's pressure force) acts
