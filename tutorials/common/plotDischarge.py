@@ -62,7 +62,9 @@ def bulk_density(case, open_time, d, rho_s):
             best = (t, ds.get("file"))
     if best is None:
         return None
-    r = vtk.vtkXMLPolyDataReader()
+    # A parallel run writes one .pvtp (a piece per processor) per frame
+    r = (vtk.vtkXMLPPolyDataReader() if best[1].endswith(".pvtp")
+         else vtk.vtkXMLPolyDataReader())
     r.SetFileName(os.path.join(case, "VTK", best[1]))
     r.Update()
     out = r.GetOutput()

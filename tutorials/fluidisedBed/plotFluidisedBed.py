@@ -61,8 +61,11 @@ def beads(case):
     pvd = os.path.join(case, "VTK", "demCloud.pvd")
     frames = ET.parse(pvd).getroot().iter("DataSet")
     last = max(frames, key=lambda e: float(e.get("timestep")))
-    reader = vtk.vtkXMLPolyDataReader()
-    reader.SetFileName(os.path.join(case, "VTK", last.get("file")))
+    f = last.get("file")
+    # A parallel run writes one .pvtp (a piece per processor) per frame
+    reader = (vtk.vtkXMLPPolyDataReader() if f.endswith(".pvtp")
+              else vtk.vtkXMLPolyDataReader())
+    reader.SetFileName(os.path.join(case, "VTK", f))
     reader.Update()
     pd = reader.GetOutput().GetPointData()
     return [vtk_to_numpy(pd.GetArray(n)) for n in ("d", "mass", "phase")]

@@ -2,6 +2,7 @@
 #include "demCloud.H"
 #include "demDictRead.H"
 #include "OSspecific.H"
+#include "byteExchange.H"
 #include "addToRunTimeSelectionTable.H"
 #include <algorithm>
 #include <numeric>
@@ -103,6 +104,36 @@ void Foam::dem::bedMonitor::postStep(demCloud& cloud)
     lastWrite_ = t;
     const particleStore& p = cloud.particles();
     const materialTable& mat = cloud.materials();
+    // In parallel the master gathers every processor's particles
+    std::vector<vector> x(p.x(), p.x() + p.nOwned());
+    std::vector<scalar> m(p.m(), p.m() + p.nOwned());
+    std::vector<label> phase(p.phase(), p.phase() + p.nOwned());
+    if (Pstream::parRun())
+    {
+        std::vector<std::vector<char>> out(Pstream::nProcs());
+        std::vector<char>& b = out[Pstream::masterNo()];
+        for (label i = 0; i < p.nOwned(); ++i)
+        {
+            byteExchange::append(b, x[i]);
+            byteExchange::append(b, m[i]);
+            byteExchange::append(b, phase[i]);
+        }
+        const std::vector<std::vector<char>> in(byteExchange::exchange(out));
+        if (!Pstream::master()) return;
+        x.clear();
+        m.clear();
+        phase.clear();
+        for (const std::vector<char>& r : in)
+        {
+            const char* pos = r.data();
+            while (pos < r.data() + r.size())
+            {
+                x.push_back(byteExchange::take<vector>(pos));
+                m.push_back(byteExchange::take<scalar>(pos));
+                phase.push_back(byteExchange::take<label>(pos));
+            }
+        }
+    }
     if (!file_.valid())
     {
         mkDir(outputDir_);
@@ -120,7 +151,7 @@ void Foam::dem::bedMonitor::postStep(demCloud& cloud)
     }
     const statistics s = compute
     (
-        p.nOwned(), p.x(), p.m(), p.phase(), mat.nPhases(),
+        label(x.size()), x.data(), m.data(), phase.data(), mat.nPhases(),
         origin_, direction_, fraction_
     );
     OFstream& os = file_();
