@@ -1,6 +1,8 @@
 #include "meshPatchResolver.H"
 #include "demDictRead.H"
 #include "SubField.H"
+#include "PstreamReduceOps.H"
+#include "ListListOps.H"
 #include <algorithm>
 
 Foam::label Foam::meshPatchResolver::planarPatch
@@ -20,7 +22,9 @@ Foam::label Foam::meshPatchResolver::planarPatch
             << pbm.names() << exit(FatalIOError);
     }
     const polyPatch& pp = pbm[patchi];
-    if (pp.empty())
+    // In parallel: the patch of all processors (a processor may hold none
+    // of its faces)
+    if (returnReduce(pp.size(), sumOp<label>()) == 0)
     {
         FatalIOErrorInFunction(context)
             << "Mesh patch '" << name << "' has no faces" << exit(FatalIOError);
@@ -35,6 +39,9 @@ Foam::label Foam::meshPatchResolver::planarPatch
         centre += a*pp.faceCentres()[facei];
         magArea += a;
     }
+    reduce(area, sumOp<vector>());
+    reduce(centre, sumOp<vector>());
+    reduce(magArea, sumOp<scalar>());
     centre /= magArea;
     normal = area/(mag(area) + VSMALL);
     forAll(pp, facei)
@@ -58,7 +65,15 @@ Foam::List<Foam::point> Foam::meshPatchResolver::hull
 ) const
 {
     // Monotone chain in a plane basis (e1, e2) with e1 x e2 = normal
-    const pointField pts(mesh_.boundaryMesh()[patchi].localPoints());
+    // The points of every processor's part of the patch
+    List<pointField> procPts(Pstream::nProcs());
+    procPts[Pstream::myProcNo()] = mesh_.boundaryMesh()[patchi].localPoints();
+    Pstream::gatherList(procPts);
+    Pstream::scatterList(procPts);
+    const pointField pts
+    (
+        ListListOps::combine<pointField>(procPts, accessOp<pointField>())
+    );
     vector e1 = (mag(normal.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0));
     e1 -= (e1 & normal)*normal;
     e1 /= mag(e1);

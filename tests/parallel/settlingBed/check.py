@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""settlingBed: the same bed on 1, 2 and 4 processors and across processor
-counts.
+"""settlingBed: the same bed on 1, 2, 3 (scotch) and 4 processors and
+across processor counts.
 
 - positions and velocities of every particle (matched by id) after the
   same DEM steps equal the serial run's: |dx| / d_min <= 1e-9 and
@@ -111,7 +111,7 @@ def main():
           "|U|max %.3g m/s" % (len(ref["id"]), ref["step"], ref["t"], umax))
     if ref["nInserted"].sum() != len(ref["id"]) + ref["nRemoved"].sum():
         fail("serial ledger out of balance")
-    for name in ("np2", "np4", "np2to1", "np1to4", "np2byParticles"):
+    for name in ("np2", "np3", "np4", "np2to1", "np1to4", "np2byParticles"):
         s = final_state(os.path.join(work, name))
         if s["step"] != ref["step"] or not np.array_equal(s["id"], ref["id"]):
             fail("%s: DEM step %d, %d ids; serial: step %d, %d ids"
@@ -127,7 +127,7 @@ def main():
               " %.2e" % (name, dx, du))
         if dx > TOL or du > TOL:
             fail("%s differs from the serial run by more than %g" % (name, TOL))
-    for name in ("np2", "np4"):
+    for name in ("np2", "np3", "np4"):
         n = migrated(os.path.join(work, name, "log.dpmHopperFoam"))
         print("check.py: %s: %d particles migrated" % (name, n))
         if n <= 0:
