@@ -30,11 +30,14 @@ Foam::dem::hertzMindlin::hertzMindlin(const dictionary& coeffs)
 
 Foam::scalar Foam::dem::hertzMindlin::restitution(const scalar eta)
 {
-    // RK4 on (u, v) with u'' = -u^1.5 - eta u^0.25 v until u < 0
+    // RK4 on (u, v) with u'' = -max(0, u^1.5 + eta u^0.25 v) until the
+    // force vanishes while separating (the speed is then constant) or the
+    // overlap closes (eta = 0)
     auto acc = [eta](scalar u, scalar v)
     {
         const scalar up = std::max(u, scalar(0));
-        return -up*std::sqrt(up) - eta*std::sqrt(std::sqrt(up))*v;
+        const scalar f = up*std::sqrt(up) + eta*std::sqrt(std::sqrt(up))*v;
+        return -std::max(f, scalar(0));
     };
     const scalar h = 2e-4;
     scalar u = 0, v = 1;
@@ -51,6 +54,10 @@ Foam::scalar Foam::dem::hertzMindlin::restitution(const scalar eta)
             // Linear interpolation of v to the zero crossing
             const scalar s = u/(u - un);
             return -(v + s*(vn - v));
+        }
+        if (vn < 0 && acc(un, vn) == 0)
+        {
+            return -vn;
         }
         u = un;
         v = vn;
@@ -103,6 +110,33 @@ void Foam::dem::hertzMindlin::prepare
     }
     c.damping = lastEta;
     c.etaTRatio = etaTRatio_;
+}
+
+
+Foam::scalar Foam::dem::hertzMindlin::firstStep
+(
+    const contactGeometry& g,
+    const pairCoeffs& c,
+    const scalar K,
+    const scalar C,
+    contactHistory& h,
+    const scalar dt,
+    scalar& fLimit
+) const
+{
+    // Onset at sigma before the step's centre, overlap v s after it: the
+    // impulse to sigma + dt/2 and the overlap excess at sigma
+    const scalar v = g.vn;
+    const scalar sigma = g.delta/v, tau = sigma + 0.5*dt;
+    const scalar ke = K*v*std::sqrt(v), ce = C*v*std::sqrt(std::sqrt(v));
+    const scalar st = std::sqrt(std::sqrt(tau)), ss = std::sqrt(std::sqrt(sigma));
+    const scalar J = ke*sqr(tau)*std::sqrt(tau)/2.5 + ce*tau*st/1.25;
+    const scalar eps =
+        (
+            ke*pow3(sigma)*std::sqrt(sigma)/(2.5*3.5)
+          + ce*sqr(sigma)*ss/(1.25*2.25)
+        )/g.mEff;
+    return startForce(g, h, J, eps, dt, fLimit);
 }
 
 

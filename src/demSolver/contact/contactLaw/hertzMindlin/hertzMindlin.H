@@ -4,10 +4,11 @@ Class
 
 Description
     Hertz normal law with Mindlin's tangential stiffness and Tsuji-type
-    damping (Tsuji, Tanaka & Ishida 1992).
+    damping (Tsuji, Tanaka & Ishida 1992), never attractive.
 
     \f[
-        F_n = K \delta^{3/2} + \eta \sqrt{m^* K}\, \delta^{1/4} \dot\delta,
+        F_n = \max(0,\ K \delta^{3/2}
+            + \eta \sqrt{m^* K}\, \delta^{1/4} \dot\delta),
         \quad K = \frac{4}{3} E^* \sqrt{R^*}, \quad
         k_t = 8 G^* \sqrt{R^* \delta}
     \f]
@@ -15,11 +16,17 @@ Description
     materialTable). With this damping the restitution depends on the
     dimensionless eta only, whatever the impact velocity and mass; eta is
     found for each pair's e by integrating
-    \f$ u'' = -u^{3/2} - \eta u^{1/4} u' \f$, u(0) = 0, u'(0) = 1, and
-    solving \f$ -u'(t_{end}) = e \f$ by bisection, so that e is exact
+    \f$ u'' = -\max(0, u^{3/2} + \eta u^{1/4} u') \f$, u(0) = 0,
+    u'(0) = 1, until the force vanishes while separating, and solving
+    \f$ -u'(t_{end}) = e \f$ by bisection, so that e is exact
     (the closed forms in the literature are approximations within a few %).
     Tangential damping \f$ \eta_t = \f$ tangentialDampingRatio times the
     normal damping coefficient.
+
+    The first step of a contact (see contactLaw) integrates the force on
+    the overlap \f$ \delta = v s \f$ from the onset: impulse
+    \f$ K v^{3/2} \tau^{5/2}/(5/2) + \eta\sqrt{m^* K} v^{5/4}
+    \tau^{5/4}/(5/4) \f$ to \f$ \tau \f$ after the onset.
 
     The time-step collision time is the undamped Hertz contact time at the
     impact velocity v [m/s]:
@@ -69,6 +76,19 @@ public:
     //- Dimensionless damping giving restitution e
     static scalar dampingForRestitution(const scalar e);
 
+    //- Force of a contact's first step (K and C = eta sqrt(m* K) of the
+    //- pair)
+    scalar firstStep
+    (
+        const contactGeometry& g,
+        const pairCoeffs& c,
+        const scalar K,
+        const scalar C,
+        contactHistory& h,
+        const scalar dt,
+        scalar& fLimit
+    ) const;
+
     void prepare
     (
         pairCoeffs& c,
@@ -79,17 +99,27 @@ public:
     normalResult evaluate
     (
         const contactGeometry& g,
-        const pairCoeffs& c
+        const pairCoeffs& c,
+        contactHistory& h,
+        const scalar dt
     ) const override
     {
         const scalar K = (4.0/3.0)*c.Estar*std::sqrt(g.rEff);
+        const scalar C = c.damping*std::sqrt(g.mEff*K);
         const scalar sd = std::sqrt(g.delta);
-        const scalar fe = K*g.delta*sd;
-        const scalar cn = c.damping*std::sqrt(g.mEff*K*sd);
+        const scalar cn = C*std::sqrt(sd);
+        scalar fLimit;
+        const scalar fn =
+            startsInStep(g, h, dt)
+          ? firstStep(g, c, K, C, h, dt, fLimit)
+          : stepForce
+            (
+                g, h, K*g.delta*sd, 1.5*K*sd, cn, 0.25*cn/g.delta, dt, fLimit
+            );
         return
         {
-            fe + cn*g.vn,
-            fe,
+            fn,
+            fLimit,
             8*c.Gstar*std::sqrt(g.rEff*g.delta),
             c.etaTRatio*cn
         };
