@@ -257,14 +257,14 @@ void Foam::demCheckpoint::write
         h.createGroup("/contacts/pair");
         h.write("/contacts/pair/id", s.pairIds.data(), s.pairXi.size(), 2);
         h.write("/contacts/pair/xi", s.pairXi, "m");
-        h.write("/contacts/pair/fn", s.pairFn, "N");
+        h.write("/contacts/pair/state", toI64(s.pairState));
         h.write("/contacts/pair/dv", s.pairDv, "m/s");
         h.createGroup("/contacts/wall");
         h.write("/contacts/wall/id", s.wallIds);
         h.write("/contacts/wall/wall", toI64(s.wallIndex));
         h.write("/contacts/wall/feature", toI64(s.wallFeature));
         h.write("/contacts/wall/xi", s.wallXi, "m");
-        h.write("/contacts/wall/fn", s.wallFn, "N");
+        h.write("/contacts/wall/state", toI64(s.wallState));
         h.write("/contacts/wall/dv", s.wallDv, "m/s");
 
         // Walls
@@ -448,25 +448,31 @@ Foam::demCheckpoint::data Foam::demCheckpoint::read
     e.wallIndex.assign(wi.begin(), wi.end());
     e.wallFeature.assign(wf.begin(), wf.end());
     e.wallXi = h.readVectors("/contacts/wall/xi");
-    // Normal state (absent in older files: in contact, no force last step)
+    // Normal state (absent in older files: in contact, no correction owed)
     auto normalState = [&h](const std::string& path, const size_t n)
+    {
+        const std::vector<i64> s =
+            h.exists(path) ? h.readInts(path, 1) : std::vector<i64>(n, 0);
+        return std::vector<label>(s.begin(), s.end());
+    };
+    auto correction = [&h](const std::string& path, const size_t n)
     {
         return h.exists(path)
             ? h.readDoubles(path, 1) : std::vector<double>(n, 0.0);
     };
-    e.pairFn = normalState("/contacts/pair/fn", e.pairXi.size());
-    e.pairDv = normalState("/contacts/pair/dv", e.pairXi.size());
-    e.wallFn = normalState("/contacts/wall/fn", e.wallXi.size());
-    e.wallDv = normalState("/contacts/wall/dv", e.wallXi.size());
+    e.pairState = normalState("/contacts/pair/state", e.pairXi.size());
+    e.pairDv = correction("/contacts/pair/dv", e.pairXi.size());
+    e.wallState = normalState("/contacts/wall/state", e.wallXi.size());
+    e.wallDv = correction("/contacts/wall/dv", e.wallXi.size());
     if
     (
         e.pairIds.size() != 2*e.pairXi.size()
      || e.wallIndex.size() != e.wallIds.size()
      || e.wallFeature.size() != e.wallIds.size()
      || e.wallXi.size() != e.wallIds.size()
-     || e.pairFn.size() != e.pairXi.size()
+     || e.pairState.size() != e.pairXi.size()
      || e.pairDv.size() != e.pairXi.size()
-     || e.wallFn.size() != e.wallXi.size()
+     || e.wallState.size() != e.wallXi.size()
      || e.wallDv.size() != e.wallXi.size()
     )
     {
@@ -764,7 +770,7 @@ void Foam::demCheckpoint::restore
         w.wallIndex.clear();
         w.wallFeature.clear();
         w.wallXi.clear();
-        w.wallFn.clear();
+        w.wallState.clear();
         w.wallDv.clear();
         for (size_t k = 0; k < e.wallIds.size(); ++k)
         {
@@ -774,7 +780,7 @@ void Foam::demCheckpoint::restore
             w.wallIndex.push_back(newIndex[wi]);
             w.wallFeature.push_back(e.wallFeature[k]);
             w.wallXi.push_back(e.wallXi[k]);
-            w.wallFn.push_back(e.wallFn[k]);
+            w.wallState.push_back(e.wallState[k]);
             w.wallDv.push_back(e.wallDv[k]);
         }
         e = w;

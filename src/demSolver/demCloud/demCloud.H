@@ -128,18 +128,18 @@ public:
         label nBuilds = 0;
         scalar displacementBound = 0;
         //- Pair histories: the two ids of each pair (2 per pair), spring,
-        //- last normal force and normal velocity correction
+        //- normal state and normal velocity correction (contactHistory)
         std::vector<particleStore::idType> pairIds;
         std::vector<vector> pairXi;
-        std::vector<scalar> pairFn;
+        std::vector<label> pairState;
         std::vector<scalar> pairDv;
         //- Wall histories: particle id, wall index, feature key, spring,
-        //- last normal force and normal velocity correction
+        //- normal state and normal velocity correction
         std::vector<particleStore::idType> wallIds;
         std::vector<label> wallIndex;
         std::vector<label> wallFeature;
         std::vector<vector> wallXi;
-        std::vector<scalar> wallFn;
+        std::vector<label> wallState;
         std::vector<scalar> wallDv;
     };
 

@@ -117,7 +117,7 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
             s.pairIds.push_back(savedId_[2*k]);
             s.pairIds.push_back(savedId_[2*k + 1]);
             s.pairXi.push_back(h.xi);
-            s.pairFn.push_back(h.fn);
+            s.pairState.push_back(h.state);
             s.pairDv.push_back(h.dv);
         }
     }
@@ -145,7 +145,7 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
         s.wallIndex.push_back(label(wi));
         s.wallFeature.push_back(label(e.first.b - (wi << 40)));
         s.wallXi.push_back(e.second.xi);
-        s.wallFn.push_back(e.second.fn);
+        s.wallState.push_back(e.second.state);
         s.wallDv.push_back(e.second.dv);
     }
     return s;
@@ -163,15 +163,15 @@ void Foam::dem::demCloud::restoreCheckpoint(const engineState& s)
     }
     dt_ = s.deltaT;
     search_.setSkin(s.skin);
-    // Normal state missing (an older state): in contact, no force
-    auto at = [](const std::vector<scalar>& v, const size_t k)
+    // Normal state missing (an older state): in contact
+    auto at = [](const auto& v, const size_t k)
     {
-        return k < v.size() ? v[k] : scalar(0);
+        return k < v.size() ? v[k] : 0;
     };
     pairHist_.resize(s.pairXi.size());
     for (size_t k = 0; k < s.pairXi.size(); ++k)
     {
-        pairHist_[k] = {s.pairXi[k], at(s.pairFn, k), at(s.pairDv, k)};
+        pairHist_[k] = {s.pairXi[k], at(s.pairDv, k), at(s.pairState, k)};
     }
     savedId_ = s.pairIds;
     wallHist_.clear();
@@ -186,7 +186,7 @@ void Foam::dem::demCloud::restoreCheckpoint(const engineState& s)
         };
         wallHist_.push_back
         (
-            {key, {s.wallXi[k], at(s.wallFn, k), at(s.wallDv, k)}}
+            {key, {s.wallXi[k], at(s.wallDv, k), at(s.wallState, k)}}
         );
     }
     const label interval = reorderInterval_;
@@ -288,6 +288,7 @@ void Foam::dem::demCloud::pairForces()
     const contactLaw& law = law_();
 
     contactGeometry g;
+    normalResult nr;
     for (label k = 0; k < nPairs; ++k)
     {
         const label i = pr[2*k], j = pr[2*k + 1];
@@ -296,7 +297,7 @@ void Foam::dem::demCloud::pairForces()
         const scalar dist2 = magSqr(dx);
         if (dist2 >= sqr(ri + rj))
         {
-            pairHist_[k] = contactHistory();
+            if (pairHist_[k].active()) pairHist_[k] = contactHistory();
             continue;
         }
         const scalar dist = std::sqrt(dist2);
@@ -307,7 +308,7 @@ void Foam::dem::demCloud::pairForces()
         );
         const pairCoeffs& c = materials_.pair(ph[i], ph[j]);
         contactHistory& hist = pairHist_[k];
-        const normalResult nr = law.evaluate(g, c, hist, dt_);
+        law.evaluate(g, c, hist, dt_, nr);
         const vector ft = tangentialSpring::force
         (
             hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt_
@@ -359,6 +360,7 @@ void Foam::dem::demCloud::wallForces()
     DynamicList<wallContactPoint> hits;
     DynamicList<label> prims;
     contactGeometry g;
+    normalResult nr;
     for (label i = 0; i < n; ++i)
     {
         wallHistStartNew_[i] = label(wallHistNew_.size());
@@ -387,7 +389,8 @@ void Foam::dem::demCloud::wallForces()
                 {
                     id[i], (particleStore::idType(wi) << 40) + h.key
                 };
-                contactHistory hist;
+                wallHistNew_.push_back({key, contactHistory()});
+                contactHistory& hist = wallHistNew_.back().h;
                 if (carried)
                 {
                     auto it = wallCarry_.find(key);
@@ -421,12 +424,11 @@ void Foam::dem::demCloud::wallForces()
                     }
                 }
 
-                const normalResult nr = law.evaluate(g, c, hist, dt_);
+                law.evaluate(g, c, hist, dt_, nr);
                 const vector ft = tangentialSpring::force
                 (
                     hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt_
                 );
-                wallHistNew_.push_back({key, hist});
                 f[i] += ft - nr.fn*g.n;
                 t[i] += g.armI*(g.n ^ ft);
                 if (rolling)

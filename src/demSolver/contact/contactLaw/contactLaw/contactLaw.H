@@ -22,24 +22,27 @@ Description
     e whatever the effective mass.
 
     Integration over a step (h = dt/2; the force of step n acts on
-    velocity Verlet's interval [t_n - h, t_n + h]):
-    - The dashpot uses the relative normal velocity that the second half
-      kick will give, v* = v + h (fn_old - fn_new)/m*, from the predicted
-      velocity v and the force of the last step fn_old kept in the
-      contact's history (contactHistory): with fn_new = f_e + eta v* this
-      is solved for v*, the dashpot is implicit in its own force.
-    - The first step of a contact (no history, approaching, overlap delta
-      < 1.5 v dt: it began at sigma = delta/v before the step's centre) gives
-      the impulse of the two-body solution from the onset to t_n + h, plus
-      m* eps/dt, eps the overlap the bodies gained in [t_n - sigma, t_n]
-      without force (the excess of v sigma over the two-body overlap); the
-      next step returns m* eps/dt and adds eps/dt to v*. Onset and
-      position are then those of the two-body solution, whatever the
-      phase of the onset within the step.
+    velocity Verlet's interval [t_n - h, t_n + h]). An ordinary step (in
+    contact at the last step, the force above half its elastic part) takes
+    the law's force at the current overlap and predicted velocity, as
+    velocity Verlet does. The others, a few per contact:
+    - The first step of a contact (new, approaching, overlap delta
+      < 1.5 v dt: it began at sigma = delta/v before the step's centre)
+      gives the impulse of the two-body solution from the onset to
+      t_n + h, plus m* eps/dt, eps the overlap the bodies gained in
+      [t_n - sigma, t_n] without force (the excess of v sigma over the
+      two-body overlap); the second step returns m* eps/dt and its dashpot
+      takes the velocity corrected by 3/2 eps/dt (the predicted velocity
+      carries half a step of the first step's correction). Onset and
+      position are then those of the two-body solution, whatever the phase
+      of the onset within the step.
     - A step in which the force reaches zero (the end of a contact) takes
       the mean over the step of the force linearised in time, cut at zero
       and where q = f_e/eta + v (linearised) vanishes; when the bodies will
       be apart at the next step, the mean extends to t_n + 3h.
+    Undamped contacts (e = 1) keep velocity Verlet's sampling throughout:
+    it is symplectic, conserves energy over many contacts, and its
+    restitution is 1 within 0.05 % at 20 steps per collision time.
     Particles that touch only within a step and are apart at the steps'
     centres are never evaluated.
 
@@ -85,19 +88,26 @@ protected:
     const dictionary coeffs_;
 
     //- Integral over [lo, hi] of max(0, f0 + f1 s), divided by dt
-    static inline scalar clippedLinearImpulse
+    static scalar clippedLinearImpulse
     (
         const scalar f0,
         const scalar f1,
         scalar lo,
         scalar hi,
         const scalar dt
+    );
+
+    //- Whether a step is an ordinary one: in contact at the last step and
+    //- the force fu above half its elastic part fe (far from its end,
+    //- where the dashpot's pull cancels the spring)
+    static inline bool ordinaryStep
+    (
+        const contactHistory& h,
+        const scalar fu,
+        const scalar fe
     )
     {
-        if (f1 > 0) lo = max(lo, -f0/f1);
-        else if (f1 < 0) hi = min(hi, -f0/f1);
-        else if (f0 <= 0) return 0;
-        return (hi > lo) ? (hi - lo)*(f0 + 0.5*f1*(lo + hi))/dt : 0;
+        return h.state == contactHistory::inContact && fu + fu > fe;
     }
 
     //- Whether the contact began within the last step: new, approaching,
@@ -110,31 +120,29 @@ protected:
         const scalar dt
     )
     {
-        return h.fn < 0 && g.vn > 0 && g.delta < 1.5*g.vn*dt;
+        return
+            h.state == contactHistory::newContact
+         && g.vn > 0 && g.delta < 1.5*g.vn*dt;
     }
 
-    //- Force of the first step from the two-body impulse J [N s] from the
+    //- The first step's force from the two-body impulse J [N s] from the
     //- onset to the step's end and the overlap excess eps [m]
-    static inline scalar startForce
+    static void firstStep
     (
         const contactGeometry& g,
         contactHistory& h,
         const scalar J,
         const scalar eps,
         const scalar dt,
-        scalar& fLimit
-    )
-    {
-        h.dv = eps/dt;
-        fLimit = max(J/dt, scalar(0));
-        h.fn = max((J + g.mEff*h.dv)/dt, scalar(0));
-        return h.fn;
-    }
+        const scalar kt,
+        const scalar etaT,
+        normalResult& r
+    );
 
-    //- Force of any other step: elastic force fe [N] and its derivative ke
-    //- [N/m], damping coefficient eta [kg/s] and its derivative etaD
-    //- [kg/s/m] at the current overlap
-    static inline scalar stepForce
+    //- Any other step that is not ordinary: elastic force fe [N] and its
+    //- derivative ke [N/m], damping coefficient eta [kg/s] and its
+    //- derivative etaD [kg/s/m] at the current overlap
+    static void otherStep
     (
         const contactGeometry& g,
         contactHistory& h,
@@ -143,42 +151,10 @@ protected:
         const scalar eta,
         const scalar etaD,
         const scalar dt,
-        scalar& fLimit
-    )
-    {
-        const scalar m = g.mEff, hs = 0.5*dt;
-        scalar v = g.vn, fc = 0;
-        if (h.fn >= 0)
-        {
-            v = (m*(v + h.dv) + hs*(h.fn - fe))/(m + hs*eta);
-            fc = -m*h.dv/dt;
-            h.dv = 0;
-        }
-        const scalar fu = fe + eta*v;
-        const scalar rate = (ke + etaD*v)*v - eta*max(fu, scalar(0))/m;
-        const bool last = g.delta + v*dt <= 0;
-        scalar f = fu;
-        if (last || fu <= mag(rate)*hs)
-        {
-            // The force vanishes where q = fe/eta + v does: q is monotone
-            // near the end (the Hertz dashpot force is not; it returns to
-            // zero from below as the overlap closes)
-            scalar lo = -hs, hi = last ? 3*hs : hs;
-            if (eta > 0)
-            {
-                const scalar q = fu/eta;
-                const scalar qRate =
-                    (ke - fe*etaD/eta)*v/eta - max(fu, scalar(0))/m;
-                if (qRate < 0) hi = min(hi, -q/qRate);
-                else if (qRate > 0) lo = max(lo, -q/qRate);
-                else if (q <= 0) hi = lo;
-            }
-            f = clippedLinearImpulse(fu, rate, lo, hi, dt);
-        }
-        fLimit = max(f, scalar(0));
-        h.fn = max(f + fc, scalar(0));
-        return h.fn;
-    }
+        const scalar kt,
+        const scalar etaT,
+        normalResult& r
+    );
 
 public:
 
@@ -211,13 +187,15 @@ public:
     ) const = 0;
 
     //- Normal force over a step of dt [s] of a contact (delta > 0) and
-    //- its tangential coefficients; updates the history's fn and dv
-    virtual normalResult evaluate
+    //- its tangential coefficients into r; updates the history's normal
+    //- state
+    virtual void evaluate
     (
         const contactGeometry& g,
         const pairCoeffs& c,
         contactHistory& h,
-        const scalar dt
+        const scalar dt,
+        normalResult& r
     ) const = 0;
 
     //- Duration of a collision used to choose the DEM time step [s]

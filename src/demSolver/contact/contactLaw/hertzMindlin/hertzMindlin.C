@@ -113,7 +113,7 @@ void Foam::dem::hertzMindlin::prepare
 }
 
 
-Foam::scalar Foam::dem::hertzMindlin::firstStep
+void Foam::dem::hertzMindlin::otherHertzStep
 (
     const contactGeometry& g,
     const pairCoeffs& c,
@@ -121,22 +121,46 @@ Foam::scalar Foam::dem::hertzMindlin::firstStep
     const scalar C,
     contactHistory& h,
     const scalar dt,
-    scalar& fLimit
+    normalResult& r
 ) const
 {
-    // Onset at sigma before the step's centre, overlap v s after it: the
-    // impulse to sigma + dt/2 and the overlap excess at sigma
-    const scalar v = g.vn;
-    const scalar sigma = g.delta/v, tau = sigma + 0.5*dt;
-    const scalar ke = K*v*std::sqrt(v), ce = C*v*std::sqrt(std::sqrt(v));
-    const scalar st = std::sqrt(std::sqrt(tau)), ss = std::sqrt(std::sqrt(sigma));
-    const scalar J = ke*sqr(tau)*std::sqrt(tau)/2.5 + ce*tau*st/1.25;
-    const scalar eps =
+    const scalar sd = std::sqrt(g.delta);
+    const scalar cn = C*std::sqrt(sd);
+    const scalar kt = 8*c.Gstar*std::sqrt(g.rEff*g.delta);
+    const scalar etaT = c.etaTRatio*cn;
+    if (C <= 0 || !startsInStep(g, h, dt))
+    {
+        otherStep
         (
-            ke*pow3(sigma)*std::sqrt(sigma)/(2.5*3.5)
-          + ce*sqr(sigma)*ss/(1.25*2.25)
-        )/g.mEff;
-    return startForce(g, h, J, eps, dt, fLimit);
+            g, h, K*g.delta*sd, 1.5*K*sd, cn, 0.25*cn/g.delta, dt, kt, etaT, r
+        );
+        return;
+    }
+    // Onset at sigma before the step's centre. Near the onset the speed
+    // as a function of the overlap x is u = v - b x^5/4 - c x^5/2 (the
+    // dashpot's exact first integral, the spring's first order); the time
+    // t(x) = int dx/u (two-point Gauss) is inverted by one Newton step
+    const scalar v = g.vn, m = g.mEff;
+    const scalar b = C/(1.25*m), cs = K/(2.5*m*v);
+    auto speed = [&](const scalar x)
+    {
+        return v - b*x*std::sqrt(std::sqrt(x)) - cs*x*x*std::sqrt(x);
+    };
+    auto overlapAt = [&](const scalar t)
+    {
+        const scalar x = v*t;
+        const scalar tx =
+            0.5*x
+           *(
+                1/max(speed(0.2113248654*x), 0.1*v)
+              + 1/max(speed(0.7886751346*x), 0.1*v)
+            );
+        return max(x - (tx - t)*speed(x), scalar(0));
+    };
+    const scalar sigma = g.delta/v;
+    const scalar J = m*(v - speed(overlapAt(sigma + 0.5*dt)));
+    const scalar eps = g.delta - overlapAt(sigma);
+    firstStep(g, h, J, eps, dt, kt, etaT, r);
 }
 
 

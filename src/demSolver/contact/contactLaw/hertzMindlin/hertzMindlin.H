@@ -23,10 +23,13 @@ Description
     Tangential damping \f$ \eta_t = \f$ tangentialDampingRatio times the
     normal damping coefficient.
 
-    The first step of a contact (see contactLaw) integrates the force on
-    the overlap \f$ \delta = v s \f$ from the onset: impulse
-    \f$ K v^{3/2} \tau^{5/2}/(5/2) + \eta\sqrt{m^* K} v^{5/4}
-    \tau^{5/4}/(5/4) \f$ to \f$ \tau \f$ after the onset.
+    The first step of a contact (see contactLaw) follows the two-body
+    motion from the onset at speed v: the speed as a function of the
+    overlap, \f$ u = v - \frac{4}{5}\frac{\eta\sqrt{m^* K}}{m^*}
+    x^{5/4} - \frac{2}{5}\frac{K}{m^* v} x^{5/2} \f$ (exact for the
+    dashpot, first order for the spring), and the time
+    \f$ t(x) = \int_0^x dx'/u \f$ (two-point Gauss) inverted by one
+    Newton step.
 
     The time-step collision time is the undamped Hertz contact time at the
     impact velocity v [m/s]:
@@ -76,9 +79,9 @@ public:
     //- Dimensionless damping giving restitution e
     static scalar dampingForRestitution(const scalar e);
 
-    //- Force of a contact's first step (K and C = eta sqrt(m* K) of the
-    //- pair)
-    scalar firstStep
+    //- A step that is not ordinary (see contactLaw; K and
+    //- C = eta sqrt(m* K) of the pair)
+    void otherHertzStep
     (
         const contactGeometry& g,
         const pairCoeffs& c,
@@ -86,7 +89,7 @@ public:
         const scalar C,
         contactHistory& h,
         const scalar dt,
-        scalar& fLimit
+        normalResult& r
     ) const;
 
     void prepare
@@ -96,33 +99,27 @@ public:
         const dictionary& matB
     ) const override;
 
-    normalResult evaluate
+    void evaluate
     (
         const contactGeometry& g,
         const pairCoeffs& c,
         contactHistory& h,
-        const scalar dt
+        const scalar dt,
+        normalResult& r
     ) const override
     {
         const scalar K = (4.0/3.0)*c.Estar*std::sqrt(g.rEff);
         const scalar C = c.damping*std::sqrt(g.mEff*K);
         const scalar sd = std::sqrt(g.delta);
         const scalar cn = C*std::sqrt(sd);
-        scalar fLimit;
-        const scalar fn =
-            startsInStep(g, h, dt)
-          ? firstStep(g, c, K, C, h, dt, fLimit)
-          : stepForce
-            (
-                g, h, K*g.delta*sd, 1.5*K*sd, cn, 0.25*cn/g.delta, dt, fLimit
-            );
-        return
+        const scalar fe = K*g.delta*sd;
+        const scalar fu = fe + cn*g.vn;
+        if (ordinaryStep(h, fu, fe))
         {
-            fn,
-            fLimit,
-            8*c.Gstar*std::sqrt(g.rEff*g.delta),
-            c.etaTRatio*cn
-        };
+            r = {fu, fu, 8*c.Gstar*std::sqrt(g.rEff*g.delta), c.etaTRatio*cn};
+            return;
+        }
+        otherHertzStep(g, c, K, C, h, dt, r);
     }
 
     scalar collisionTime

@@ -117,16 +117,22 @@ Foam::scalar Foam::dem::linearSpringDashpot::dampingRatio(const scalar e)
 }
 
 
-Foam::scalar Foam::dem::linearSpringDashpot::firstStep
+void Foam::dem::linearSpringDashpot::otherLinearStep
 (
     const contactGeometry& g,
     const pairCoeffs& c,
-    const scalar etaN,
     contactHistory& h,
     const scalar dt,
-    scalar& fLimit
+    normalResult& r
 ) const
 {
+    const scalar etaN = c.damping*std::sqrt(g.mEff);
+    const scalar etaT = c.etaTRatio*etaN;
+    if (etaN <= 0 || !startsInStep(g, h, dt))
+    {
+        otherStep(g, h, c.kn*g.delta, c.kn, etaN, 0, dt, c.kt, etaT, r);
+        return;
+    }
     const scalar v = g.vn, m = g.mEff;
     const scalar gamma = 0.5*etaN/m, w0 = std::sqrt(c.kn/m);
     const scalar sigma = g.delta/v;
@@ -134,7 +140,7 @@ Foam::scalar Foam::dem::linearSpringDashpot::firstStep
     onsetMotion(gamma, w0, sigma + 0.5*dt, d, u);
     const scalar J = m*v*(1 - u);
     onsetMotion(gamma, w0, sigma, d, u);
-    return startForce(g, h, J, g.delta - v*d, dt, fLimit);
+    firstStep(g, h, J, g.delta - v*d, dt, c.kt, etaT, r);
 }
 
 
@@ -152,7 +158,7 @@ void Foam::dem::linearSpringDashpot::prepare
             << "linearSpringDashpot needs a positive 'kn' [N/m] in every "
             << "material (missing in " << d.name() << ")" << exit(FatalIOError);
     }
-    c.damping = dampingRatio(c.e);
+    c.damping = 2*dampingRatio(c.e)*std::sqrt(c.kn);
     c.etaTRatio = etaTRatio_;
 }
 

@@ -26,6 +26,9 @@ Description
     \f$ \eta_t = \f$ tangentialDampingRatio \f$ \eta_n \f$ (default 1/2):
     the defaults of MFIX-DEM (KT_FAC = 2/7, DES_ETAT_FAC = 1/2).
     The time-step collision time is \f$ \pi\sqrt{m^{*}/k_n} \f$.
+    The pair's damping coefficient (pairCoeffs::damping) is
+    \f$ 2\zeta\sqrt{k_n} \f$, so that \f$ \eta_n \f$ is its product
+    with \f$ \sqrt{m^*} \f$.
 
     The first step of a contact uses the closed-form two-body solution
     from the onset, \f$ \delta = v_0 e^{-\gamma s} \sin(\omega s)/\omega
@@ -62,15 +65,14 @@ class linearSpringDashpot
 {
     scalar etaTRatio_;
 
-    //- Force of a contact's first step
-    scalar firstStep
+    //- A step that is not ordinary (see contactLaw)
+    void otherLinearStep
     (
         const contactGeometry& g,
         const pairCoeffs& c,
-        const scalar etaN,
         contactHistory& h,
         const scalar dt,
-        scalar& fLimit
+        normalResult& r
     ) const;
 
 public:
@@ -110,21 +112,24 @@ public:
         const dictionary& matB
     ) const override;
 
-    normalResult evaluate
+    void evaluate
     (
         const contactGeometry& g,
         const pairCoeffs& c,
         contactHistory& h,
-        const scalar dt
+        const scalar dt,
+        normalResult& r
     ) const override
     {
-        const scalar etaN = 2*c.damping*std::sqrt(g.mEff*c.kn);
-        scalar fLimit;
-        const scalar fn =
-            startsInStep(g, h, dt)
-          ? firstStep(g, c, etaN, h, dt, fLimit)
-          : stepForce(g, h, c.kn*g.delta, c.kn, etaN, 0, dt, fLimit);
-        return {fn, fLimit, c.kt, c.etaTRatio*etaN};
+        const scalar etaN = c.damping*std::sqrt(g.mEff);
+        const scalar fe = c.kn*g.delta;
+        const scalar fu = fe + etaN*g.vn;
+        if (ordinaryStep(h, fu, fe))
+        {
+            r = {fu, fu, c.kt, c.etaTRatio*etaN};
+            return;
+        }
+        otherLinearStep(g, c, h, dt, r);
     }
 
     scalar collisionTime
