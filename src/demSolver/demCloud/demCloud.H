@@ -15,9 +15,9 @@ Description
     \f]
     and likewise for omega with the torque and I. Contact forces at n+1
     use the predicted velocities \f$ U^n + \Delta t\, a^n \f$ (second-order
-    accurate damping; the normal dashpot corrects the prediction for its
-    own force, see contactLaw; positions are exactly velocity Verlet's, so
-    the momentum and energy properties of velocity Verlet are kept).
+    accurate damping; the first steps and the last of a damped contact are
+    treated apart, see contactLaw; positions are exactly velocity Verlet's,
+    so the momentum and energy properties of velocity Verlet are kept).
 
     Non-contact forces (particleForce: drag, buoyancy, ...) give an
     explicit part \f$ S_u \f$ and an implicit coefficient \f$ S_p \f$,
