@@ -25,11 +25,11 @@ void Foam::dem::demCloud::rebuildLists()
     // Save the active pair histories by global ids
     historyMap saved;
     {
-        for (label k = 0; k < label(pairHist_.size()); ++k)
+        for (label k = 0; k < label(pairXi_.size()); ++k)
         {
-            if (pairHist_[k].active())
+            if (magSqr(pairXi_[k]) > 0)
             {
-                saved[{savedId_[2*k], savedId_[2*k + 1]}] = pairHist_[k];
+                saved[{savedId_[2*k], savedId_[2*k + 1]}] = pairXi_[k];
             }
         }
     }
@@ -37,7 +37,7 @@ void Foam::dem::demCloud::rebuildLists()
     // Wall histories by key: the indices are about to change. A carry
     // not yet consumed by a force evaluation (two builds in a row) is kept
     if (!wallHist_.empty()) wallCarry_.clear();
-    for (const wallHistory& w : wallHist_) wallCarry_[w.key] = w.h;
+    for (const wallHistory& h : wallHist_) wallCarry_[h.key] = h.xi;
     wallHist_.clear();
     wallHistStart_.clear();
 
@@ -71,7 +71,7 @@ void Foam::dem::demCloud::rebuildLists()
     const particleStore::idType* id = p.id();
     const label nPairs = search_.nPairs();
     const label* pr = search_.pairs();
-    pairHist_.assign(nPairs, contactHistory());
+    pairXi_.assign(nPairs, Zero);
     savedId_.resize(2*nPairs);
     for (label k = 0; k < nPairs; ++k)
     {
@@ -84,9 +84,8 @@ void Foam::dem::demCloud::rebuildLists()
             if (it == saved.end()) it = saved.find({b, a});
             if (it != saved.end())
             {
-                // The spring is stored as seen from the first particle
-                pairHist_[k] = it->second;
-                if (it->first.a != a) pairHist_[k].xi = -it->second.xi;
+                // Stored as seen from the first particle of the pair
+                pairXi_[k] = (it->first.a == a) ? it->second : -it->second;
             }
         }
     }
@@ -130,30 +129,26 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
     // smaller id: the processor owning that particle saves it
     const label* pr = search_.pairs();
     const label nOwned = particles_.nOwned();
-    for (label k = 0; k < label(pairHist_.size()); ++k)
+    for (label k = 0; k < label(pairXi_.size()); ++k)
     {
-        const contactHistory& h = pairHist_[k];
-        if (h.active() && pr[2*k] < nOwned)
+        if (magSqr(pairXi_[k]) > 0 && pr[2*k] < nOwned)
         {
             s.pairIds.push_back(savedId_[2*k]);
             s.pairIds.push_back(savedId_[2*k + 1]);
-            s.pairXi.push_back(h.xi);
-            s.pairState.push_back(h.state);
-            s.pairDv.push_back(h.dv);
+            s.pairXi.push_back(pairXi_[k]);
         }
     }
     // Wall histories: the carry (after a rebuild) and the indexed ones,
     // sorted by key so that the file does not depend on hashing order
-    typedef std::pair<historyKey, contactHistory> keyed;
-    std::vector<keyed> w(wallCarry_.begin(), wallCarry_.end());
+    std::vector<std::pair<historyKey, vector>> w(wallCarry_.begin(), wallCarry_.end());
     for (const wallHistory& h : wallHist_)
     {
-        if (!wallCarry_.count(h.key)) w.push_back({h.key, h.h});
+        if (!wallCarry_.count(h.key)) w.push_back({h.key, h.xi});
     }
     std::sort
     (
         w.begin(), w.end(),
-        [](const keyed& p, const keyed& q)
+        [](const std::pair<historyKey, vector>& p, const std::pair<historyKey, vector>& q)
         {
             return p.first.a < q.first.a
                 || (p.first.a == q.first.a && p.first.b < q.first.b);
@@ -165,9 +160,7 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
         s.wallIds.push_back(e.first.a);
         s.wallIndex.push_back(label(wi));
         s.wallFeature.push_back(label(e.first.b - (wi << 40)));
-        s.wallXi.push_back(e.second.xi);
-        s.wallState.push_back(e.second.state);
-        s.wallDv.push_back(e.second.dv);
+        s.wallXi.push_back(e.second);
     }
     return s;
 }
@@ -184,16 +177,7 @@ void Foam::dem::demCloud::restoreCheckpoint(const engineState& s)
     }
     dt_ = s.deltaT;
     search_.setSkin(s.skin);
-    // Normal state missing (an older state): in contact
-    auto at = [](const auto& v, const size_t k)
-    {
-        return k < v.size() ? v[k] : 0;
-    };
-    pairHist_.resize(s.pairXi.size());
-    for (size_t k = 0; k < s.pairXi.size(); ++k)
-    {
-        pairHist_[k] = {s.pairXi[k], at(s.pairDv, k), at(s.pairState, k)};
-    }
+    pairXi_ = s.pairXi;
     savedId_ = s.pairIds;
     wallHist_.clear();
     wallHistStart_.clear();
@@ -205,10 +189,7 @@ void Foam::dem::demCloud::restoreCheckpoint(const engineState& s)
             s.wallIds[k],
             (particleStore::idType(s.wallIndex[k]) << 40) + s.wallFeature[k]
         };
-        wallHist_.push_back
-        (
-            {key, {s.wallXi[k], at(s.wallDv, k), at(s.wallState, k)}}
-        );
+        wallHist_.push_back({key, s.wallXi[k]});
     }
     const label interval = reorderInterval_;
     reorderInterval_ = 0;
@@ -310,7 +291,6 @@ void Foam::dem::demCloud::pairForces()
     const contactLaw& law = law_();
 
     contactGeometry g;
-    normalResult nr;
     for (label k = 0; k < nPairs; ++k)
     {
         const label i = pr[2*k], j = pr[2*k + 1];
@@ -319,7 +299,7 @@ void Foam::dem::demCloud::pairForces()
         const scalar dist2 = magSqr(dx);
         if (dist2 >= sqr(ri + rj))
         {
-            if (pairHist_[k].active()) pairHist_[k] = contactHistory();
+            pairXi_[k] = Zero;
             continue;
         }
         const scalar dist = std::sqrt(dist2);
@@ -329,11 +309,10 @@ void Foam::dem::demCloud::pairForces()
             dx/dist, dist
         );
         const pairCoeffs& c = materials_.pair(ph[i], ph[j]);
-        contactHistory& hist = pairHist_[k];
-        law.evaluate(g, c, hist, dt_, nr);
+        const normalResult nr = law.evaluate(g, c);
         const vector ft = tangentialSpring::force
         (
-            hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt_
+            pairXi_[k], g, nr.fn, nr.kt, nr.etaT, c.mu, dt_
         );
         const vector F = ft - nr.fn*g.n;
         const vector nxft = g.n ^ ft;
@@ -341,7 +320,7 @@ void Foam::dem::demCloud::pairForces()
         vector tj = g.armJ*nxft;
         if (rolling)
         {
-            const vector tr = rolling_->torque(g, nr.fnLimit, c);
+            const vector tr = rolling_->torque(g, nr.fn, c);
             ti += tr;
             tj -= tr;
         }
@@ -382,7 +361,6 @@ void Foam::dem::demCloud::wallForces()
     DynamicList<wallContactPoint> hits;
     DynamicList<label> prims;
     contactGeometry g;
-    normalResult nr;
     for (label i = 0; i < n; ++i)
     {
         wallHistStartNew_[i] = label(wallHistNew_.size());
@@ -411,12 +389,11 @@ void Foam::dem::demCloud::wallForces()
                 {
                     id[i], (particleStore::idType(wi) << 40) + h.key
                 };
-                wallHistNew_.push_back({key, contactHistory()});
-                contactHistory& hist = wallHistNew_.back().h;
+                vector xi(Zero);
                 if (carried)
                 {
                     auto it = wallCarry_.find(key);
-                    if (it != wallCarry_.end()) hist = it->second;
+                    if (it != wallCarry_.end()) xi = it->second;
                 }
                 else if (indexed)
                 {
@@ -439,23 +416,24 @@ void Foam::dem::demCloud::wallForces()
                             ++nOnWall;
                         }
                     }
-                    if (same >= 0) hist = wallHist_[same].h;
+                    if (same >= 0) xi = wallHist_[same].xi;
                     else if (nOnWall == 1 && hits.size() == 1)
                     {
-                        hist = wallHist_[onWall].h;
+                        xi = wallHist_[onWall].xi;
                     }
                 }
 
-                law.evaluate(g, c, hist, dt_, nr);
+                const normalResult nr = law.evaluate(g, c);
                 const vector ft = tangentialSpring::force
                 (
-                    hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt_
+                    xi, g, nr.fn, nr.kt, nr.etaT, c.mu, dt_
                 );
+                wallHistNew_.push_back({key, xi});
                 f[i] += ft - nr.fn*g.n;
                 t[i] += g.armI*(g.n ^ ft);
                 if (rolling)
                 {
-                    t[i] += rolling_->torque(g, nr.fnLimit, c);
+                    t[i] += rolling_->torque(g, nr.fn, c);
                 }
                 maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/d[i]);
                 if (trackEnergy_)
