@@ -12,7 +12,6 @@
 #include "IFstream.H"
 #include "volFields.H"
 #include "PstreamReduceOps.H"
-#include "ListListOps.H"
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -502,20 +501,9 @@ void Foam::demCaseFunctions::removeLost()
     {
         // Outside this processor's mesh is lost only if outside every
         // processor's (else it migrates at the next list build)
-        List<List<point>> all(Pstream::nProcs());
-        all[Pstream::myProcNo()] = x;
-        Pstream::gatherList(all);
-        Pstream::scatterList(all);
-        label offset = 0;
-        for (label q = 0; q < Pstream::myProcNo(); ++q) offset += all[q].size();
-        const labelList own
-        (
-            cloud_.owners
-            (
-                ListListOps::combine<List<point>>(all, accessOp<List<point>>())
-            )
-        );
-        forAll(outside, k) lost[outside[k]] = own[offset + k] < 0;
+        label nAll = 0;
+        const labelList own(cloud_.ownersOfLocal(x, nAll));
+        forAll(outside, k) lost[outside[k]] = own[k] < 0;
     }
     else
     {

@@ -386,6 +386,12 @@ public:
         //- holds alike (collective); -1 for a point in no subdomain
         labelList owners(const UList<point>& x) const;
 
+        //- The processor owning each point of this processor's own list
+        //- (collective: every processor's lists are gathered); -1 for a
+        //- point in no subdomain. nAll: the points of all processors
+        //- (0: nothing was claimed, the result is empty)
+        labelList ownersOfLocal(const UList<point>& x, label& nAll) const;
+
         //- Add particles that every processor lists alike (collective):
         //  each gets the next global id, and only its owner keeps it (a
         //  particle outside every subdomain goes to the master). So the

@@ -58,6 +58,39 @@ Foam::labelList Foam::dem::demCloud::owners(const UList<point>& x) const
 }
 
 
+Foam::labelList Foam::dem::demCloud::ownersOfLocal
+(
+    const UList<point>& x,
+    label& nAll
+) const
+{
+    if (!parallel())
+    {
+        nAll = x.size();
+        return owners(x);
+    }
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    List<List<point>> all(nProcs);
+    all[me] = x;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    label offset = 0;
+    nAll = 0;
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q < me) offset += all[q].size();
+        nAll += all[q].size();
+    }
+    if (nAll == 0) return labelList();
+    const labelList own
+    (
+        owners(ListListOps::combine<List<point>>(all, accessOp<List<point>>()))
+    );
+    return labelList(SubList<label>(own, x.size(), offset));
+}
+
+
 Foam::labelList Foam::dem::demCloud::addParticles
 (
     const UList<point>& x,
@@ -184,17 +217,9 @@ void Foam::dem::demCloud::migrateParticles(historyMap& pairs)
             leaveX.append(p.x()[i]);
         }
     }
-    List<List<point>> allX(nProcs);
-    allX[me] = leaveX;
-    Pstream::gatherList(allX);
-    Pstream::scatterList(allX);
-    labelList offset(nProcs + 1, 0);
-    for (label q = 0; q < nProcs; ++q) offset[q + 1] = offset[q] + allX[q].size();
-    if (offset[nProcs] == 0) return;
-    const labelList own
-    (
-        owners(ListListOps::combine<List<point>>(allX, accessOp<List<point>>()))
-    );
+    label nAll = 0;
+    const labelList own(ownersOfLocal(leaveX, nAll));
+    if (nAll == 0) return;
 
     // Pack each leaver that another processor claims, with the histories
     // of its contacts; a leaver no one claims stays (outside the mesh: the
@@ -203,7 +228,7 @@ void Foam::dem::demCloud::migrateParticles(historyMap& pairs)
     std::unordered_map<particleStore::idType, label> dest;
     for (label k = 0; k < leave.size(); ++k)
     {
-        const label q = own[offset[me] + k];
+        const label q = own[k];
         if (q >= 0 && q != me) dest[p.id()[leave[k]]] = q;
     }
     std::vector<std::vector<std::pair<historyKey, vector>>> pairOut(nProcs), wallOut(nProcs);
@@ -225,7 +250,7 @@ void Foam::dem::demCloud::migrateParticles(historyMap& pairs)
     std::vector<label> gone;
     for (label k = 0; k < leave.size(); ++k)
     {
-        const label q = own[offset[me] + k];
+        const label q = own[k];
         if (q < 0 || q == me) continue;
         p.pack(leave[k], fieldFlag::migrate, particlesOut[q]);
         ++nOut[q];
