@@ -201,6 +201,8 @@ void Foam::demCheckpoint::gatherState
         byteExchange::append(buf, s.pairIds[2*k]);
         byteExchange::append(buf, s.pairIds[2*k + 1]);
         byteExchange::append(buf, s.pairXi[k]);
+        byteExchange::append(buf, s.pairState[k]);
+        byteExchange::append(buf, s.pairDv[k]);
     }
     byteExchange::append(buf, label(s.wallXi.size()));
     for (size_t k = 0; k < s.wallXi.size(); ++k)
@@ -209,6 +211,8 @@ void Foam::demCheckpoint::gatherState
         byteExchange::append(buf, s.wallIndex[k]);
         byteExchange::append(buf, s.wallFeature[k]);
         byteExchange::append(buf, s.wallXi[k]);
+        byteExchange::append(buf, s.wallState[k]);
+        byteExchange::append(buf, s.wallDv[k]);
     }
     std::vector<std::vector<char>> out(Pstream::nProcs());
     out[Pstream::masterNo()] = buf;
@@ -221,6 +225,10 @@ void Foam::demCheckpoint::gatherState
     }
     s.pairIds.clear();
     s.pairXi.clear();
+    s.pairState.clear();
+    s.pairDv.clear();
+    s.wallState.clear();
+    s.wallDv.clear();
     s.wallIds.clear();
     s.wallIndex.clear();
     s.wallFeature.clear();
@@ -238,6 +246,8 @@ void Foam::demCheckpoint::gatherState
             s.pairIds.push_back(byteExchange::take<particleStore::idType>(pos));
             s.pairIds.push_back(byteExchange::take<particleStore::idType>(pos));
             s.pairXi.push_back(byteExchange::take<vector>(pos));
+            s.pairState.push_back(byteExchange::take<label>(pos));
+            s.pairDv.push_back(byteExchange::take<scalar>(pos));
         }
         const label nWall = byteExchange::take<label>(pos);
         for (label k = 0; k < nWall; ++k)
@@ -246,6 +256,8 @@ void Foam::demCheckpoint::gatherState
             s.wallIndex.push_back(byteExchange::take<label>(pos));
             s.wallFeature.push_back(byteExchange::take<label>(pos));
             s.wallXi.push_back(byteExchange::take<vector>(pos));
+            s.wallState.push_back(byteExchange::take<label>(pos));
+            s.wallDv.push_back(byteExchange::take<scalar>(pos));
         }
     }
     all.setNextId(p.nextId());
@@ -337,11 +349,15 @@ void Foam::demCheckpoint::write
         h.createGroup("/contacts/pair");
         h.write("/contacts/pair/id", s.pairIds.data(), s.pairXi.size(), 2);
         h.write("/contacts/pair/xi", s.pairXi, "m");
+        h.write("/contacts/pair/state", toI64(s.pairState));
+        h.write("/contacts/pair/dv", s.pairDv, "m/s");
         h.createGroup("/contacts/wall");
         h.write("/contacts/wall/id", s.wallIds);
         h.write("/contacts/wall/wall", toI64(s.wallIndex));
         h.write("/contacts/wall/feature", toI64(s.wallFeature));
         h.write("/contacts/wall/xi", s.wallXi, "m");
+        h.write("/contacts/wall/state", toI64(s.wallState));
+        h.write("/contacts/wall/dv", s.wallDv, "m/s");
 
         // Walls
         h.createGroup("/walls");
@@ -524,12 +540,32 @@ Foam::demCheckpoint::data Foam::demCheckpoint::read
     e.wallIndex.assign(wi.begin(), wi.end());
     e.wallFeature.assign(wf.begin(), wf.end());
     e.wallXi = h.readVectors("/contacts/wall/xi");
+    // Normal state (absent in older files: in contact, no correction owed)
+    auto normalState = [&h](const std::string& path, const size_t n)
+    {
+        const std::vector<i64> s =
+            h.exists(path) ? h.readInts(path, 1) : std::vector<i64>(n, 0);
+        return std::vector<label>(s.begin(), s.end());
+    };
+    auto correction = [&h](const std::string& path, const size_t n)
+    {
+        return h.exists(path)
+            ? h.readDoubles(path, 1) : std::vector<double>(n, 0.0);
+    };
+    e.pairState = normalState("/contacts/pair/state", e.pairXi.size());
+    e.pairDv = correction("/contacts/pair/dv", e.pairXi.size());
+    e.wallState = normalState("/contacts/wall/state", e.wallXi.size());
+    e.wallDv = correction("/contacts/wall/dv", e.wallXi.size());
     if
     (
         e.pairIds.size() != 2*e.pairXi.size()
      || e.wallIndex.size() != e.wallIds.size()
      || e.wallFeature.size() != e.wallIds.size()
      || e.wallXi.size() != e.wallIds.size()
+     || e.pairState.size() != e.pairXi.size()
+     || e.pairDv.size() != e.pairXi.size()
+     || e.wallState.size() != e.wallXi.size()
+     || e.wallDv.size() != e.wallXi.size()
     )
     {
         bad("contact datasets of different lengths (corrupt)");
@@ -839,6 +875,8 @@ void Foam::demCheckpoint::restore
         w.wallIndex.clear();
         w.wallFeature.clear();
         w.wallXi.clear();
+        w.wallState.clear();
+        w.wallDv.clear();
         for (size_t k = 0; k < e.wallIds.size(); ++k)
         {
             const label wi = e.wallIndex[k];
@@ -847,6 +885,8 @@ void Foam::demCheckpoint::restore
             w.wallIndex.push_back(newIndex[wi]);
             w.wallFeature.push_back(e.wallFeature[k]);
             w.wallXi.push_back(e.wallXi[k]);
+            w.wallState.push_back(e.wallState[k]);
+            w.wallDv.push_back(e.wallDv[k]);
         }
         e = w;
     }

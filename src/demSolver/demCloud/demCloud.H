@@ -15,8 +15,9 @@ Description
     \f]
     and likewise for omega with the torque and I. Contact forces at n+1
     use the predicted velocities \f$ U^n + \Delta t\, a^n \f$ (second-order
-    accurate damping; positions are exactly velocity Verlet's, so the
-    momentum and energy properties of velocity Verlet are kept).
+    accurate damping; the first steps and the last of a damped contact are
+    treated apart, see contactLaw; positions are exactly velocity Verlet's,
+    so the momentum and energy properties of velocity Verlet are kept).
 
     Non-contact forces (particleForce: drag, buoyancy, ...) give an
     explicit part \f$ S_u \f$ and an implicit coefficient \f$ S_p \f$,
@@ -44,8 +45,9 @@ Description
     timeStep larger than collisionTime/collisionTimeRatio is an error that
     prints both.
 
-    Tangential histories belong to contacts: pair histories are keyed by
-    the two global ids and carried across neighbour-list rebuilds and
+    Contact histories (contactHistory: the tangential spring and the
+    normal state of contactLaw) belong to contacts: pair histories are
+    keyed by the two global ids and carried across neighbour-list rebuilds and
     particle reordering; wall histories are keyed by (id, wall, feature),
     and a contact moving from one feature of a wall to the next (rolling
     across an edge of a triangulated wall) keeps its history.
@@ -113,7 +115,8 @@ public:
             );
         }
     };
-    typedef std::unordered_map<historyKey, vector, historyHash> historyMap;
+    typedef std::unordered_map<historyKey, contactHistory, historyHash>
+        historyMap;
 
     //- Engine state a restart needs besides the particles (checkpoint)
     struct engineState
@@ -126,14 +129,20 @@ public:
         //- Neighbour-list builds so far (reorder counter)
         label nBuilds = 0;
         scalar displacementBound = 0;
-        //- Pair histories: the two ids of each pair (2 per pair), spring
+        //- Pair histories: the two ids of each pair (2 per pair), spring,
+        //- normal state and normal velocity correction (contactHistory)
         std::vector<particleStore::idType> pairIds;
         std::vector<vector> pairXi;
-        //- Wall histories: particle id, wall index, feature key, spring
+        std::vector<label> pairState;
+        std::vector<scalar> pairDv;
+        //- Wall histories: particle id, wall index, feature key, spring,
+        //- normal state and normal velocity correction
         std::vector<particleStore::idType> wallIds;
         std::vector<label> wallIndex;
         std::vector<label> wallFeature;
         std::vector<vector> wallXi;
+        std::vector<label> wallState;
+        std::vector<scalar> wallDv;
     };
 
     //- CPU seconds of this thread in the parts of the step (profiling)
@@ -171,7 +180,7 @@ private:
     std::vector<scalar> phaseMinD_;
 
     //- Pair histories, aligned with the pair list
-    std::vector<vector> pairXi_;
+    std::vector<contactHistory> pairHist_;
 
     //- Global ids of the listed pairs (history transfer on rebuild)
     std::vector<particleStore::idType> savedId_;
@@ -185,7 +194,7 @@ private:
     struct wallHistory
     {
         historyKey key;
-        vector xi;
+        contactHistory h;
     };
     std::vector<wallHistory> wallHist_;
     std::vector<wallHistory> wallHistNew_;
@@ -303,7 +312,10 @@ public:
         scalar time() const { return time_; }
         label stepIndex() const { return step_; }
         scalar maxOverlapRatio() const { return maxOverlapRatio_; }
-        const std::vector<vector>& pairHistory() const { return pairXi_; }
+        const std::vector<contactHistory>& pairHistory() const
+        {
+            return pairHist_;
+        }
         //- Number of particle-wall contacts with a history
         label nWallHistories() const { return label(wallHist_.size()); }
 

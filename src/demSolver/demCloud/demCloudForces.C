@@ -25,11 +25,11 @@ void Foam::dem::demCloud::rebuildLists()
     // Save the active pair histories by global ids
     historyMap saved;
     {
-        for (label k = 0; k < label(pairXi_.size()); ++k)
+        for (label k = 0; k < label(pairHist_.size()); ++k)
         {
-            if (magSqr(pairXi_[k]) > 0)
+            if (pairHist_[k].active())
             {
-                saved[{savedId_[2*k], savedId_[2*k + 1]}] = pairXi_[k];
+                saved[{savedId_[2*k], savedId_[2*k + 1]}] = pairHist_[k];
             }
         }
     }
@@ -37,7 +37,7 @@ void Foam::dem::demCloud::rebuildLists()
     // Wall histories by key: the indices are about to change. A carry
     // not yet consumed by a force evaluation (two builds in a row) is kept
     if (!wallHist_.empty()) wallCarry_.clear();
-    for (const wallHistory& h : wallHist_) wallCarry_[h.key] = h.xi;
+    for (const wallHistory& w : wallHist_) wallCarry_[w.key] = w.h;
     wallHist_.clear();
     wallHistStart_.clear();
 
@@ -71,7 +71,7 @@ void Foam::dem::demCloud::rebuildLists()
     const particleStore::idType* id = p.id();
     const label nPairs = search_.nPairs();
     const label* pr = search_.pairs();
-    pairXi_.assign(nPairs, Zero);
+    pairHist_.assign(nPairs, contactHistory());
     savedId_.resize(2*nPairs);
     for (label k = 0; k < nPairs; ++k)
     {
@@ -84,8 +84,9 @@ void Foam::dem::demCloud::rebuildLists()
             if (it == saved.end()) it = saved.find({b, a});
             if (it != saved.end())
             {
-                // Stored as seen from the first particle of the pair
-                pairXi_[k] = (it->first.a == a) ? it->second : -it->second;
+                // The spring is stored as seen from the first particle
+                pairHist_[k] = it->second;
+                if (it->first.a != a) pairHist_[k].xi = -it->second.xi;
             }
         }
     }
@@ -129,26 +130,30 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
     // smaller id: the processor owning that particle saves it
     const label* pr = search_.pairs();
     const label nOwned = particles_.nOwned();
-    for (label k = 0; k < label(pairXi_.size()); ++k)
+    for (label k = 0; k < label(pairHist_.size()); ++k)
     {
-        if (magSqr(pairXi_[k]) > 0 && pr[2*k] < nOwned)
+        const contactHistory& h = pairHist_[k];
+        if (h.active() && pr[2*k] < nOwned)
         {
             s.pairIds.push_back(savedId_[2*k]);
             s.pairIds.push_back(savedId_[2*k + 1]);
-            s.pairXi.push_back(pairXi_[k]);
+            s.pairXi.push_back(h.xi);
+            s.pairState.push_back(h.state);
+            s.pairDv.push_back(h.dv);
         }
     }
     // Wall histories: the carry (after a rebuild) and the indexed ones,
     // sorted by key so that the file does not depend on hashing order
-    std::vector<std::pair<historyKey, vector>> w(wallCarry_.begin(), wallCarry_.end());
+    typedef std::pair<historyKey, contactHistory> keyed;
+    std::vector<keyed> w(wallCarry_.begin(), wallCarry_.end());
     for (const wallHistory& h : wallHist_)
     {
-        if (!wallCarry_.count(h.key)) w.push_back({h.key, h.xi});
+        if (!wallCarry_.count(h.key)) w.push_back({h.key, h.h});
     }
     std::sort
     (
         w.begin(), w.end(),
-        [](const std::pair<historyKey, vector>& p, const std::pair<historyKey, vector>& q)
+        [](const keyed& p, const keyed& q)
         {
             return p.first.a < q.first.a
                 || (p.first.a == q.first.a && p.first.b < q.first.b);
@@ -160,7 +165,9 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
         s.wallIds.push_back(e.first.a);
         s.wallIndex.push_back(label(wi));
         s.wallFeature.push_back(label(e.first.b - (wi << 40)));
-        s.wallXi.push_back(e.second);
+        s.wallXi.push_back(e.second.xi);
+        s.wallState.push_back(e.second.state);
+        s.wallDv.push_back(e.second.dv);
     }
     return s;
 }
@@ -177,7 +184,16 @@ void Foam::dem::demCloud::restoreCheckpoint(const engineState& s)
     }
     dt_ = s.deltaT;
     search_.setSkin(s.skin);
-    pairXi_ = s.pairXi;
+    // Normal state missing (an older state): in contact
+    auto at = [](const auto& v, const size_t k)
+    {
+        return k < v.size() ? v[k] : 0;
+    };
+    pairHist_.resize(s.pairXi.size());
+    for (size_t k = 0; k < s.pairXi.size(); ++k)
+    {
+        pairHist_[k] = {s.pairXi[k], at(s.pairDv, k), at(s.pairState, k)};
+    }
     savedId_ = s.pairIds;
     wallHist_.clear();
     wallHistStart_.clear();
@@ -189,7 +205,10 @@ void Foam::dem::demCloud::restoreCheckpoint(const engineState& s)
             s.wallIds[k],
             (particleStore::idType(s.wallIndex[k]) << 40) + s.wallFeature[k]
         };
-        wallHist_.push_back({key, s.wallXi[k]});
+        wallHist_.push_back
+        (
+            {key, {s.wallXi[k], at(s.wallDv, k), at(s.wallState, k)}}
+        );
     }
     const label interval = reorderInterval_;
     reorderInterval_ = 0;
@@ -291,6 +310,7 @@ void Foam::dem::demCloud::pairForces()
     const contactLaw& law = law_();
 
     contactGeometry g;
+    normalResult nr;
     for (label k = 0; k < nPairs; ++k)
     {
         const label i = pr[2*k], j = pr[2*k + 1];
@@ -299,7 +319,7 @@ void Foam::dem::demCloud::pairForces()
         const scalar dist2 = magSqr(dx);
         if (dist2 >= sqr(ri + rj))
         {
-            pairXi_[k] = Zero;
+            if (pairHist_[k].active()) pairHist_[k] = contactHistory();
             continue;
         }
         const scalar dist = std::sqrt(dist2);
@@ -309,10 +329,11 @@ void Foam::dem::demCloud::pairForces()
             dx/dist, dist
         );
         const pairCoeffs& c = materials_.pair(ph[i], ph[j]);
-        const normalResult nr = law.evaluate(g, c);
+        contactHistory& hist = pairHist_[k];
+        law.evaluate(g, c, hist, dt_, nr);
         const vector ft = tangentialSpring::force
         (
-            pairXi_[k], g, nr.fn, nr.kt, nr.etaT, c.mu, dt_
+            hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt_
         );
         const vector F = ft - nr.fn*g.n;
         const vector nxft = g.n ^ ft;
@@ -320,7 +341,7 @@ void Foam::dem::demCloud::pairForces()
         vector tj = g.armJ*nxft;
         if (rolling)
         {
-            const vector tr = rolling_->torque(g, nr.fn, c);
+            const vector tr = rolling_->torque(g, nr.fnLimit, c);
             ti += tr;
             tj -= tr;
         }
@@ -361,6 +382,7 @@ void Foam::dem::demCloud::wallForces()
     DynamicList<wallContactPoint> hits;
     DynamicList<label> prims;
     contactGeometry g;
+    normalResult nr;
     for (label i = 0; i < n; ++i)
     {
         wallHistStartNew_[i] = label(wallHistNew_.size());
@@ -389,11 +411,12 @@ void Foam::dem::demCloud::wallForces()
                 {
                     id[i], (particleStore::idType(wi) << 40) + h.key
                 };
-                vector xi(Zero);
+                wallHistNew_.push_back({key, contactHistory()});
+                contactHistory& hist = wallHistNew_.back().h;
                 if (carried)
                 {
                     auto it = wallCarry_.find(key);
-                    if (it != wallCarry_.end()) xi = it->second;
+                    if (it != wallCarry_.end()) hist = it->second;
                 }
                 else if (indexed)
                 {
@@ -416,24 +439,23 @@ void Foam::dem::demCloud::wallForces()
                             ++nOnWall;
                         }
                     }
-                    if (same >= 0) xi = wallHist_[same].xi;
+                    if (same >= 0) hist = wallHist_[same].h;
                     else if (nOnWall == 1 && hits.size() == 1)
                     {
-                        xi = wallHist_[onWall].xi;
+                        hist = wallHist_[onWall].h;
                     }
                 }
 
-                const normalResult nr = law.evaluate(g, c);
+                law.evaluate(g, c, hist, dt_, nr);
                 const vector ft = tangentialSpring::force
                 (
-                    xi, g, nr.fn, nr.kt, nr.etaT, c.mu, dt_
+                    hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt_
                 );
-                wallHistNew_.push_back({key, xi});
                 f[i] += ft - nr.fn*g.n;
                 t[i] += g.armI*(g.n ^ ft);
                 if (rolling)
                 {
-                    t[i] += rolling_->torque(g, nr.fn, c);
+                    t[i] += rolling_->torque(g, nr.fnLimit, c);
                 }
                 maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/d[i]);
                 if (trackEnergy_)

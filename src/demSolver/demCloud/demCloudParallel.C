@@ -231,7 +231,7 @@ void Foam::dem::demCloud::migrateParticles(historyMap& pairs)
         const label q = own[k];
         if (q >= 0 && q != me) dest[p.id()[leave[k]]] = q;
     }
-    std::vector<std::vector<std::pair<historyKey, vector>>> pairOut(nProcs), wallOut(nProcs);
+    std::vector<std::vector<std::pair<historyKey, contactHistory>>> pairOut(nProcs), wallOut(nProcs);
     for (const auto& e : pairs)
     {
         for (const particleStore::idType id : {e.first.a, e.first.b})
@@ -296,7 +296,7 @@ void Foam::dem::demCloud::migrateParticles(historyMap& pairs)
                 historyKey key;
                 key.a = byteExchange::take<particleStore::idType>(pos);
                 key.b = byteExchange::take<particleStore::idType>(pos);
-                (*map)[key] = byteExchange::take<vector>(pos);
+                (*map)[key] = byteExchange::take<contactHistory>(pos);
             }
         }
     }

@@ -1,5 +1,5 @@
 // Contact durations against the analytic values:
-//   linear: pi/sqrt(k/m* - gamma^2), gamma = eta_n/(2 m*)   (1 %)
+//   linear: the clipped two-body solution's overlap time   (1 %)
 //   Hertz (undamped): 2 delta_max/v0 int_0^1 dx/sqrt(1 - x^5/2)  (2 %)
 #include "demTestTools.H"
 #include "linearSpringDashpot.H"
@@ -47,13 +47,17 @@ double duration(const std::string& law, double e, double d, double v)
 
 TEST(contactDuration, linearDamped)
 {
+    // Clipped force: it vanishes at omega0 tF, the overlap closes at
+    // tF + delta(tF)/e (linearSpringDashpot::restitution)
     const double d = 1e-3, kn = 1000, e = 0.5;
     const double m = 2500*constant::mathematical::pi*d*d*d/6;
     const double mEff = 0.5*m;
-    const double etaN =
-        2*dem::linearSpringDashpot::dampingRatio(e)*std::sqrt(mEff*kn);
-    const double gamma = etaN/(2*mEff);
-    const double tc = constant::mathematical::pi/std::sqrt(kn/mEff - gamma*gamma);
+    double tOverlap = 0;
+    dem::linearSpringDashpot::restitution
+    (
+        dem::linearSpringDashpot::dampingRatio(e), nullptr, &tOverlap
+    );
+    const double tc = tOverlap*std::sqrt(mEff/kn);
     EXPECT_NEAR(duration("linearSpringDashpot", e, d, 1.0), tc, 0.01*tc);
 }
 

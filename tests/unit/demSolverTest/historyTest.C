@@ -43,7 +43,7 @@ TEST(tangentialHistory, survivesRebuildAndReorder)
 
     // Histories must be active for the test to mean anything
     double xiSum = 0;
-    for (const vector& xi : b->pairHistory()) xiSum += mag(xi);
+    for (const dem::contactHistory& h : b->pairHistory()) xiSum += mag(h.xi);
     ASSERT_GT(xiSum, 0);
     ASSERT_GT(b->nWallHistories(), 0);
 

@@ -14,9 +14,14 @@ Description
         \xi_p = \xi - (\xi\cdot n) n, \quad
         F_t = -k_t \xi - \eta_t v_t
     \f]
+    F_n is the law's normal force of the step (fnLimit: never attractive,
+    the force that gives the normal impulse; see contactLaw), so a sliding
+    contact transmits exactly mu times its normal impulse.
     If \f$ |F_t| > \mu F_n \f$ the force is scaled to the limit and the
     spring set consistent with it, \f$ \xi = -(F_t + \eta_t v_t)/k_t \f$
-    (sliding).
+    (sliding), or to zero when the damping alone exceeds the limit (a
+    spring loaded against the friction force would make a sliding contact
+    stick when the limit rises, as early in a contact).
 
 SourceFiles
     tangentialSpring.H
@@ -54,12 +59,14 @@ struct tangentialSpring
         }
         xi += g.vt*dt;
         vector ft = -kt*xi - etaT*g.vt;
-        const scalar fMax = mu*std::max(fn, scalar(0));
+        const scalar fMax = mu*fn;
         const scalar ftMag2 = magSqr(ft);
         if (ftMag2 > fMax*fMax)
         {
             ft *= (ftMag2 > 0 ? fMax/std::sqrt(ftMag2) : 0);
             xi = (kt > 0) ? -(ft + etaT*g.vt)/kt : vector::zero;
+            // Damping alone above the limit: no spring load against ft
+            if ((xi & ft) > 0) xi = Zero;
         }
         return ft;
     }

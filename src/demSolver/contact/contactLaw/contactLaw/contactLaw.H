@@ -5,14 +5,46 @@ Class
 Description
     Base class of the normal contact laws (run-time selectable by the
     keyword contactModel of demProperties). A law gives the normal force
-    magnitude of a contact, including damping, and the stiffness and damping
-    that the shared tangential spring (tangentialSpring) uses. The same law
-    serves particle-particle and particle-wall contacts.
+    of a contact over one DEM step, including damping, and the stiffness
+    and damping that the shared tangential spring (tangentialSpring) uses.
+    The same law serves particle-particle and particle-wall contacts.
 
-    Normal damping is derived from the pair's restitution in prepare(), so
-    that every contact rebounds with exactly the requested e whatever the
-    effective mass. The damped force is not clipped at zero: clipping
-    would change e (the MFIX-DEM convention).
+    Coulomb convention: the normal force is never attractive. A law's force
+    is its spring plus dashpot force clipped at zero, so a damped contact
+    ends when that force vanishes, before the overlap closes. This one
+    force fn gives the normal impulse, the Coulomb limit mu fn of the
+    tangential spring and the rolling torque: a sliding contact transmits
+    exactly mu times its normal impulse (Walton's sliding relations; the
+    position correction of a contact's first two steps below, a pair of
+    opposite impulses, is left out of the limit). The
+    normal damping is derived from the pair's restitution in prepare() for
+    this clipped force, so that every contact rebounds with the requested
+    e whatever the effective mass.
+
+    Integration over a step (h = dt/2; the force of step n acts on
+    velocity Verlet's interval [t_n - h, t_n + h]). An ordinary step (in
+    contact at the last step, the force above half its elastic part) takes
+    the law's force at the current overlap and predicted velocity, as
+    velocity Verlet does. The others, a few per contact:
+    - The first step of a contact (new, approaching, overlap delta
+      < 1.5 v dt: it began at sigma = delta/v before the step's centre)
+      gives the impulse of the two-body solution from the onset to
+      t_n + h, plus m* eps/dt, eps the overlap the bodies gained in
+      [t_n - sigma, t_n] without force (the excess of v sigma over the
+      two-body overlap); the second step returns m* eps/dt and its dashpot
+      takes the velocity corrected by 3/2 eps/dt (the predicted velocity
+      carries half a step of the first step's correction). Onset and
+      position are then those of the two-body solution, whatever the phase
+      of the onset within the step.
+    - A step in which the force reaches zero (the end of a contact) takes
+      the mean over the step of the force linearised in time, cut at zero
+      and where q = f_e/eta + v (linearised) vanishes; when the bodies will
+      be apart at the next step, the mean extends to t_n + 3h.
+    Undamped contacts (e = 1) keep velocity Verlet's sampling throughout:
+    it is symplectic, conserves energy over many contacts, and its
+    restitution is 1 within 0.05 % at 20 steps per collision time.
+    Particles that touch only within a step and are apart at the steps'
+    centres are never evaluated.
 
 SourceFiles
     contactLaw.C
@@ -25,6 +57,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 #include "contactGeometry.H"
+#include "contactHistory.H"
 #include "pairCoeffs.H"
 
 namespace Foam
@@ -35,10 +68,12 @@ namespace dem
 //- What a law returns for one contact
 struct normalResult
 {
-    //- Normal force magnitude [N], > 0 repulsive
+    //- Normal force of the step [N], >= 0 (repulsive)
     scalar fn;
-    //- Elastic part of fn [N] (for the Coulomb limit and rolling torque)
-    scalar fnElastic;
+    //- fn less the first step's position correction (a pair of opposite
+    //- impulses in a contact's first two steps): the force of the Coulomb
+    //- limit and of the rolling torque [N]
+    scalar fnLimit;
     //- Tangential stiffness [N/m]
     scalar kt;
     //- Tangential damping coefficient [kg/s]
@@ -51,6 +86,75 @@ class contactLaw
 protected:
 
     const dictionary coeffs_;
+
+    //- Integral over [lo, hi] of max(0, f0 + f1 s), divided by dt
+    static scalar clippedLinearImpulse
+    (
+        const scalar f0,
+        const scalar f1,
+        scalar lo,
+        scalar hi,
+        const scalar dt
+    );
+
+    //- Whether a step is an ordinary one: in contact at the last step and
+    //- the force fu above half its elastic part fe (far from its end,
+    //- where the dashpot's pull cancels the spring)
+    static inline bool ordinaryStep
+    (
+        const contactHistory& h,
+        const scalar fu,
+        const scalar fe
+    )
+    {
+        return h.state == contactHistory::inContact && fu + fu > fe;
+    }
+
+    //- Whether the contact began within the last step: new, approaching,
+    //- overlap below 3/2 v dt (v dt from a step apart, and the difference
+    //- of the predicted approach speed and the drift's)
+    static inline bool startsInStep
+    (
+        const contactGeometry& g,
+        const contactHistory& h,
+        const scalar dt
+    )
+    {
+        return
+            h.state == contactHistory::newContact
+         && g.vn > 0 && g.delta < 1.5*g.vn*dt;
+    }
+
+    //- The first step's force from the two-body impulse J [N s] from the
+    //- onset to the step's end and the overlap excess eps [m]
+    static void firstStep
+    (
+        const contactGeometry& g,
+        contactHistory& h,
+        const scalar J,
+        const scalar eps,
+        const scalar dt,
+        const scalar kt,
+        const scalar etaT,
+        normalResult& r
+    );
+
+    //- Any other step that is not ordinary: elastic force fe [N] and its
+    //- derivative ke [N/m], damping coefficient eta [kg/s] and its
+    //- derivative etaD [kg/s/m] at the current overlap
+    static void otherStep
+    (
+        const contactGeometry& g,
+        contactHistory& h,
+        const scalar fe,
+        const scalar ke,
+        const scalar eta,
+        const scalar etaD,
+        const scalar dt,
+        const scalar kt,
+        const scalar etaT,
+        normalResult& r
+    );
 
 public:
 
@@ -82,11 +186,16 @@ public:
         const dictionary& matB
     ) const = 0;
 
-    //- Normal force and tangential coefficients of a contact (delta > 0)
-    virtual normalResult evaluate
+    //- Normal force over a step of dt [s] of a contact (delta > 0) and
+    //- its tangential coefficients into r; updates the history's normal
+    //- state
+    virtual void evaluate
     (
         const contactGeometry& g,
-        const pairCoeffs& c
+        const pairCoeffs& c,
+        contactHistory& h,
+        const scalar dt,
+        normalResult& r
     ) const = 0;
 
     //- Duration of a collision used to choose the DEM time step [s]

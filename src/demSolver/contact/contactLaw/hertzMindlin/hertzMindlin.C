@@ -30,11 +30,14 @@ Foam::dem::hertzMindlin::hertzMindlin(const dictionary& coeffs)
 
 Foam::scalar Foam::dem::hertzMindlin::restitution(const scalar eta)
 {
-    // RK4 on (u, v) with u'' = -u^1.5 - eta u^0.25 v until u < 0
+    // RK4 on (u, v) with u'' = -max(0, u^1.5 + eta u^0.25 v) until the
+    // force vanishes while separating (the speed is then constant) or the
+    // overlap closes (eta = 0)
     auto acc = [eta](scalar u, scalar v)
     {
         const scalar up = std::max(u, scalar(0));
-        return -up*std::sqrt(up) - eta*std::sqrt(std::sqrt(up))*v;
+        const scalar f = up*std::sqrt(up) + eta*std::sqrt(std::sqrt(up))*v;
+        return -std::max(f, scalar(0));
     };
     const scalar h = 2e-4;
     scalar u = 0, v = 1;
@@ -51,6 +54,10 @@ Foam::scalar Foam::dem::hertzMindlin::restitution(const scalar eta)
             // Linear interpolation of v to the zero crossing
             const scalar s = u/(u - un);
             return -(v + s*(vn - v));
+        }
+        if (vn < 0 && acc(un, vn) == 0)
+        {
+            return -vn;
         }
         u = un;
         v = vn;
@@ -103,6 +110,57 @@ void Foam::dem::hertzMindlin::prepare
     }
     c.damping = lastEta;
     c.etaTRatio = etaTRatio_;
+}
+
+
+void Foam::dem::hertzMindlin::otherHertzStep
+(
+    const contactGeometry& g,
+    const pairCoeffs& c,
+    const scalar K,
+    const scalar C,
+    contactHistory& h,
+    const scalar dt,
+    normalResult& r
+) const
+{
+    const scalar sd = std::sqrt(g.delta);
+    const scalar cn = C*std::sqrt(sd);
+    const scalar kt = 8*c.Gstar*std::sqrt(g.rEff*g.delta);
+    const scalar etaT = c.etaTRatio*cn;
+    if (C <= 0 || !startsInStep(g, h, dt))
+    {
+        otherStep
+        (
+            g, h, K*g.delta*sd, 1.5*K*sd, cn, 0.25*cn/g.delta, dt, kt, etaT, r
+        );
+        return;
+    }
+    // Onset at sigma before the step's centre. Near the onset the speed
+    // as a function of the overlap x is u = v - b x^5/4 - c x^5/2 (the
+    // dashpot's exact first integral, the spring's first order); the time
+    // t(x) = int dx/u (two-point Gauss) is inverted by one Newton step
+    const scalar v = g.vn, m = g.mEff;
+    const scalar b = C/(1.25*m), cs = K/(2.5*m*v);
+    auto speed = [&](const scalar x)
+    {
+        return v - b*x*std::sqrt(std::sqrt(x)) - cs*x*x*std::sqrt(x);
+    };
+    auto overlapAt = [&](const scalar t)
+    {
+        const scalar x = v*t;
+        const scalar tx =
+            0.5*x
+           *(
+                1/max(speed(0.2113248654*x), 0.1*v)
+              + 1/max(speed(0.7886751346*x), 0.1*v)
+            );
+        return max(x - (tx - t)*speed(x), scalar(0));
+    };
+    const scalar sigma = g.delta/v;
+    const scalar J = m*(v - speed(overlapAt(sigma + 0.5*dt)));
+    const scalar eps = g.delta - overlapAt(sigma);
+    firstStep(g, h, J, eps, dt, kt, etaT, r);
 }
 
 

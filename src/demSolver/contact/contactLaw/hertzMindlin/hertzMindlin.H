@@ -4,10 +4,11 @@ Class
 
 Description
     Hertz normal law with Mindlin's tangential stiffness and Tsuji-type
-    damping (Tsuji, Tanaka & Ishida 1992).
+    damping (Tsuji, Tanaka & Ishida 1992), never attractive.
 
     \f[
-        F_n = K \delta^{3/2} + \eta \sqrt{m^* K}\, \delta^{1/4} \dot\delta,
+        F_n = \max(0,\ K \delta^{3/2}
+            + \eta \sqrt{m^* K}\, \delta^{1/4} \dot\delta),
         \quad K = \frac{4}{3} E^* \sqrt{R^*}, \quad
         k_t = 8 G^* \sqrt{R^* \delta}
     \f]
@@ -15,11 +16,20 @@ Description
     materialTable). With this damping the restitution depends on the
     dimensionless eta only, whatever the impact velocity and mass; eta is
     found for each pair's e by integrating
-    \f$ u'' = -u^{3/2} - \eta u^{1/4} u' \f$, u(0) = 0, u'(0) = 1, and
-    solving \f$ -u'(t_{end}) = e \f$ by bisection, so that e is exact
+    \f$ u'' = -\max(0, u^{3/2} + \eta u^{1/4} u') \f$, u(0) = 0,
+    u'(0) = 1, until the force vanishes while separating, and solving
+    \f$ -u'(t_{end}) = e \f$ by bisection, so that e is exact
     (the closed forms in the literature are approximations within a few %).
     Tangential damping \f$ \eta_t = \f$ tangentialDampingRatio times the
     normal damping coefficient.
+
+    The first step of a contact (see contactLaw) follows the two-body
+    motion from the onset at speed v: the speed as a function of the
+    overlap, \f$ u = v - \frac{4}{5}\frac{\eta\sqrt{m^* K}}{m^*}
+    x^{5/4} - \frac{2}{5}\frac{K}{m^* v} x^{5/2} \f$ (exact for the
+    dashpot, first order for the spring), and the time
+    \f$ t(x) = \int_0^x dx'/u \f$ (two-point Gauss) inverted by one
+    Newton step.
 
     The time-step collision time is the undamped Hertz contact time at the
     impact velocity v [m/s]:
@@ -69,6 +79,19 @@ public:
     //- Dimensionless damping giving restitution e
     static scalar dampingForRestitution(const scalar e);
 
+    //- A step that is not ordinary (see contactLaw; K and
+    //- C = eta sqrt(m* K) of the pair)
+    void otherHertzStep
+    (
+        const contactGeometry& g,
+        const pairCoeffs& c,
+        const scalar K,
+        const scalar C,
+        contactHistory& h,
+        const scalar dt,
+        normalResult& r
+    ) const;
+
     void prepare
     (
         pairCoeffs& c,
@@ -76,23 +99,27 @@ public:
         const dictionary& matB
     ) const override;
 
-    normalResult evaluate
+    void evaluate
     (
         const contactGeometry& g,
-        const pairCoeffs& c
+        const pairCoeffs& c,
+        contactHistory& h,
+        const scalar dt,
+        normalResult& r
     ) const override
     {
         const scalar K = (4.0/3.0)*c.Estar*std::sqrt(g.rEff);
+        const scalar C = c.damping*std::sqrt(g.mEff*K);
         const scalar sd = std::sqrt(g.delta);
+        const scalar cn = C*std::sqrt(sd);
         const scalar fe = K*g.delta*sd;
-        const scalar cn = c.damping*std::sqrt(g.mEff*K*sd);
-        return
+        const scalar fu = fe + cn*g.vn;
+        if (ordinaryStep(h, fu, fe))
         {
-            fe + cn*g.vn,
-            fe,
-            8*c.Gstar*std::sqrt(g.rEff*g.delta),
-            c.etaTRatio*cn
-        };
+            r = {fu, fu, 8*c.Gstar*std::sqrt(g.rEff*g.delta), c.etaTRatio*cn};
+            return;
+        }
+        otherHertzStep(g, c, K, C, h, dt, r);
     }
 
     scalar collisionTime

@@ -3,20 +3,36 @@ Class
     Foam::dem::linearSpringDashpot
 
 Description
-    Linear spring-dashpot normal law with MFIX-DEM's defaults.
+    Linear spring-dashpot normal law, never attractive, with MFIX-DEM's
+    tangential defaults.
 
     \f[
-        F_n = k_n \delta + \eta_n \dot\delta, \quad
-        \eta_n = 2 \zeta \sqrt{m^* k_n}, \quad
-        \zeta = \frac{-\ln e}{\sqrt{\pi^2 + \ln^2 e}}
+        F_n = \max(0,\ k_n \delta + \eta_n \dot\delta), \quad
+        \eta_n = 2 \zeta \sqrt{m^* k_n}
     \f]
-    which gives exactly the restitution e for every effective mass m* [kg]
-    (particle-particle and particle-wall). Contact duration
-    \f$ t_c = \pi/\sqrt{k_n/m^* - (\eta_n/2m^*)^2} \f$ [s]. Tangential
+    With \f$ \omega_0 = \sqrt{k_n/m^*} \f$ and \f$ \omega = \omega_0
+    \sqrt{1 - \zeta^2} \f$ the force vanishes, and the contact ends, at
+    \f$ \omega t_F = \mathrm{atan2}(2\zeta\sqrt{1 - \zeta^2},\ 2\zeta^2 - 1)
+    \f$, with restitution
+    \f$ e = -e^{-\zeta\omega_0 t_F}(\cos\omega t_F
+        - \zeta/\sqrt{1 - \zeta^2}\,\sin\omega t_F) \f$
+    (Schwager & Poeschel 2007); for zeta >= 1 the same solution in its
+    hyperbolic and critical forms (e < exp(-2) needs zeta > 1). zeta is
+    solved from the pair's e by bisection, so e is exact for every
+    effective mass m* [kg], particle-particle and particle-wall. After the
+    force has vanished the bodies separate at e times the impact speed; the
+    overlap closes at \f$ t_F + \delta(t_F)/(e v_0) \f$. Tangential
     stiffness \f$ k_t \f$ (default 2/7 k_n) and damping
     \f$ \eta_t = \f$ tangentialDampingRatio \f$ \eta_n \f$ (default 1/2):
     the defaults of MFIX-DEM (KT_FAC = 2/7, DES_ETAT_FAC = 1/2).
     The time-step collision time is \f$ \pi\sqrt{m^{*}/k_n} \f$.
+    The pair's damping coefficient (pairCoeffs::damping) is
+    \f$ 2\zeta\sqrt{k_n} \f$, so that \f$ \eta_n \f$ is its product
+    with \f$ \sqrt{m^*} \f$.
+
+    The first step of a contact uses the closed-form two-body solution
+    from the onset, \f$ \delta = v_0 e^{-\gamma s} \sin(\omega s)/\omega
+    \f$, \f$ \gamma = \eta_n/2m^* \f$ (see contactLaw).
 
     Materials need kn [N/m] (and optionally kt or ktRatio).
 
@@ -49,14 +65,45 @@ class linearSpringDashpot
 {
     scalar etaTRatio_;
 
+    //- A step that is not ordinary (see contactLaw)
+    void otherLinearStep
+    (
+        const contactGeometry& g,
+        const pairCoeffs& c,
+        contactHistory& h,
+        const scalar dt,
+        normalResult& r
+    ) const;
+
 public:
 
     TypeName("linearSpringDashpot");
 
     explicit linearSpringDashpot(const dictionary& coeffs);
 
+    //- Restitution of damping ratio zeta (the clipped force); optionally
+    //- the dimensionless durations omega0 t of the force and the overlap
+    static scalar restitution
+    (
+        const scalar zeta,
+        scalar* forceTime = nullptr,
+        scalar* overlapTime = nullptr
+    );
+
     //- Damping ratio zeta giving restitution e
     static scalar dampingRatio(const scalar e);
+
+    //- Free motion from the onset of a contact (overlap 0, speed 1) after
+    //- time s [s], gamma = eta/2m* [1/s], w0 = sqrt(kn/m*) [1/s]: overlap
+    //- per unit speed [s] and speed [-]
+    static void onsetMotion
+    (
+        const scalar gamma,
+        const scalar w0,
+        const scalar s,
+        scalar& delta,
+        scalar& u
+    );
 
     void prepare
     (
@@ -65,15 +112,24 @@ public:
         const dictionary& matB
     ) const override;
 
-    normalResult evaluate
+    void evaluate
     (
         const contactGeometry& g,
-        const pairCoeffs& c
+        const pairCoeffs& c,
+        contactHistory& h,
+        const scalar dt,
+        normalResult& r
     ) const override
     {
-        const scalar etaN = 2*c.damping*std::sqrt(g.mEff*c.kn);
+        const scalar etaN = c.damping*std::sqrt(g.mEff);
         const scalar fe = c.kn*g.delta;
-        return {fe + etaN*g.vn, fe, c.kt, c.etaTRatio*etaN};
+        const scalar fu = fe + etaN*g.vn;
+        if (ordinaryStep(h, fu, fe))
+        {
+            r = {fu, fu, c.kt, c.etaTRatio*etaN};
+            return;
+        }
+        otherLinearStep(g, c, h, dt, r);
     }
 
     scalar collisionTime
