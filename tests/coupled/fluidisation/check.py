@@ -14,6 +14,7 @@ the particles' gas force is the drag plus rho V_p |g|; the log's "gas
 lost" per fluid step), on average over the packed branch and over the
 hold, within 1 %; and the exchange balances at every step (round-off).
 Exit 1 on failure."""
+import bisect
 import math
 import re
 import sys
@@ -50,23 +51,39 @@ solidVolume = sum(math.pi*di**3/6 for di in dEach)
 # at t (printed after the "Time = t" line), whose drag is that of the gas
 # velocity of t frozen over the step. (The step ending at t lags the gas
 # of t by a step, 1-3 % of the drag while the inlet ramps.)
-dt = 1e-3                                    # system/controlDict deltaT
-lost = {}
+# The exchange printed after "Time = t, N DEM steps" is that of the N DEM
+# steps of dt that led to t (the fluid step is Courant-limited, controlDict
+# adjustTimeStep): the force on the gas of t is it over N dt
+logSteps = []
 with open(f"{case}/log.dpmHopperFoam") as f:
-    t = None
+    t = N = None
     for line in f:
-        m = re.match(r"^Time = ([0-9.e-]+)", line)
+        m = re.match(r"^Time = ([0-9.e-]+), ([0-9]+) DEM steps", line)
         if m:
-            t = round(float(m.group(1)), 9)
+            t, N = float(m.group(1)), int(m.group(2))
+        m = re.match(r"^DEM t = \S+ s, dt ([0-9.e-]+) s", line)
+        if m and N is not None:
+            step = N*float(m.group(1))
         m = re.search(r"gas lost \(\S+ \S+ ([^ )]+)\)", line)
         if m and t is not None:
-            lost[t] = float(m.group(1))/dt
+            logSteps.append((t, float(m.group(1))/step))
+            t = N = None
+# Probe times are written in full, log times with timePrecision digits
+probeTimes = [t for t, _, _ in samples]
+lost = {}
+for t, F in logSteps:
+    k = bisect.bisect_left(probeTimes, t - 1e-5)
+    if k < len(probeTimes) and abs(probeTimes[k] - t) < 1e-5:
+        lost[probeTimes[k]] = F
 weight = n*rhoP*math.pi*d**3/6*g*(1 - rhoG/rhoP)/area
 Ar = rhoG*(rhoP - rhoG)*g*d**3/mu**2
 UmfWY = (math.sqrt(33.7**2 + 0.0408*Ar) - 33.7)*mu/(rhoG*d)
 
-plateauSamples = [dp for t, U, dp in samples if t >= tHold]
-plateau = sum(plateauSamples)/len(plateauSamples)
+# The hold's mean in time (each probe sample weighs its fluid step)
+hold = [(t1 - t0, dp) for (t0, _, _), (t1, _, dp) in zip(samples, samples[1:])
+        if t1 >= tHold]
+plateauSamples = [dp for _, dp in hold]
+plateau = sum(w*dp for w, dp in hold)/sum(w for w, _ in hold)
 packed = [(U, dp) for t, U, dp in samples if 0 < U <= 0.6*UmfWY]
 # Least squares dp = a U + b U^2
 s11 = sum(U**2 for U, _ in packed)
@@ -79,8 +96,8 @@ a, b = (r1*s22 - r2*s12)/det, (s11*r2 - s12*r1)/det
 Umf = (-a + math.sqrt(a*a + 4*b*plateau))/(2*b) if b > 0 else plateau/a
 def forceRatio(select):
     """Mean pressure drop x area over mean exchanged force less buoyancy"""
-    pairs = [(dp*area, lost[round(t, 9)] - rhoG*g*solidVolume)
-             for t, U, dp in samples if select(t, U) and round(t, 9) in lost]
+    pairs = [(dp*area, lost[t] - rhoG*g*solidVolume)
+             for t, U, dp in samples if select(t, U) and t in lost]
     return (sum(p for p, _ in pairs)/sum(F for _, F in pairs), len(pairs))
 
 
