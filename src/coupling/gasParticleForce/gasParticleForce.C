@@ -1,6 +1,17 @@
 #include "gasParticleForce.H"
 #include "particleLocator.H"
 #include "mathematicalConstants.H"
+#include <ctime>
+
+namespace
+{
+double threadCpu()
+{
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9*ts.tv_nsec;
+}
+}
 
 Foam::gasParticleForce::gasParticleForce
 (
@@ -20,7 +31,9 @@ Foam::gasParticleForce::gasParticleForce
     gasAlpha_(p.field<scalar>("gasAlpha")),
     gasGradP_(p.field<vector>("gasGradP")),
     gasY_(p.field<scalar>("gasY")),
-    cell_(particleLocator::cellField(p))
+    cell_(particleLocator::cellField(p)),
+    profile_(false),
+    cpu_(0)
 {}
 
 
@@ -57,10 +70,12 @@ void Foam::gasParticleForce::addCoupled
     scalar* Sp
 ) const
 {
+    const double cpu0 = profile_ ? threadCpu() : 0;
     for (label i = 0; i < p.nOwned(); ++i)
     {
         const dem::forceSuSp f = gasParticleForce::calcCoupled(p, i);
         Su[i] += f.Su;
         Sp[i] += f.Sp;
     }
+    if (profile_) cpu_ += threadCpu() - cpu0;
 }

@@ -44,6 +44,10 @@ class gasParticleForce
     const dem::particleField<scalar>& gasY_;
     const dem::particleField<label>& cell_;
 
+    //- CPU seconds in addCoupled (profiling, off by default)
+    bool profile_;
+    mutable scalar cpu_;
+
 public:
 
     //- Construct on the store's gas fields (declared by the coupling)
@@ -68,6 +72,14 @@ public:
         vector* Su,
         scalar* Sp
     ) const override;
+
+    //- Accumulate the CPU time of addCoupled (on), or stop
+    void profile(const bool on = true) { profile_ = on; }
+
+    //- CPU seconds of this thread in addCoupled since the last reset
+    scalar cpuTime() const { return cpu_; }
+
+    void resetCpuTime() { cpu_ = 0; }
 };
 
 } // End namespace Foam

@@ -5,9 +5,18 @@
 #include "mathematicalConstants.H"
 #include "demDictRead.H"
 #include "PstreamReduceOps.H"
+#include <ctime>
 
 namespace
 {
+double threadCpu()
+{
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9*ts.tv_nsec;
+}
+
+
 Foam::dragModel::formulation readFormulation(const Foam::dictionary& dict)
 {
     return Foam::dragModel::formulationNames.getOrDefault
@@ -81,20 +90,17 @@ Foam::vansCoupling::vansCoupling
     gasY_(cloud.particles().addField<scalar>("gasY", "", 0, 1)),
     nClipped_(0),
     nOutside_(0),
-    floorWarned_(false)
+    floorWarned_(false),
+    force_(nullptr),
+    profile_(false)
 {
-    cloud.addForce
+    force_ = new gasParticleForce
     (
-        autoPtr<dem::particleForce>
-        (
-            new gasParticleForce
-            (
-                drag_(), gas_.rho().value(),
-                gas_.rho().value()*gas_.nu().value(), gravity(mesh),
-                cloud.particles()
-            )
-        )
+        drag_(), gas_.rho().value(),
+        gas_.rho().value()*gas_.nu().value(), gravity(mesh),
+        cloud.particles()
     );
+    cloud.addForce(autoPtr<dem::particleForce>(force_));
     Info<< "    gas: rho " << gas_.rho().value() << " kg/m^3, nu "
         << gas_.nu().value() << " m^2/s, formulation "
         << dragModel::formulationNames[drag_->form()] << ", drag "
@@ -111,9 +117,11 @@ Foam::vansCoupling::vansCoupling
 void Foam::vansCoupling::updateVoidFraction()
 {
     dem::particleStore& p = cloud_.particles();
+    const double cpu0 = profile_ ? threadCpu() : 0;
     // In parallel every particle first goes to the processor of its cell
     cloud_.migrateNow();
     locator_.locate(p);
+    const double cpu1 = profile_ ? threadCpu() : 0;
     nOutside_ = voidFraction_->weights(p);
     volScalarField solid
     (
@@ -144,6 +152,12 @@ void Foam::vansCoupling::updateVoidFraction()
                 gasAlpha_.values()[i] = max(1 - solid[cell[i]], alphaMin);
             }
         }
+    }
+    if (profile_)
+    {
+        const double cpu2 = threadCpu();
+        cpu_.locate += cpu1 - cpu0;
+        cpu_.voidFraction += cpu2 - cpu1;
     }
 }
 
@@ -176,14 +190,16 @@ void Foam::vansCoupling::interpolateToParticles()
     }
     scalarField dSauter(mesh_.nCells());
     UList<scalar> y(gasY_.data(), n);
+    const UList<scalar> d(const_cast<scalar*>(p.d()), n);
     dragModel::diameterRatios
     (
         labelUList(const_cast<label*>(cell), n),
-        UList<scalar>(const_cast<scalar*>(p.d()), n),
+        d,
         mesh_.nCells(),
         dSauter,
         y
     );
+
 }
 
 
@@ -219,12 +235,27 @@ Foam::label Foam::vansCoupling::evolve(const scalar tEnd)
     const scalar dtFluid = mesh_.time().deltaTValue();
     // The particles are located and alpha is set for the state at the
     // start of the step: by the constructor, then at the end of each step
+    const double cpu0 = profile_ ? threadCpu() : 0;
+    const scalar drag0 = cpu_.drag;
     interpolateToParticles();
     gas_.storeUstar();
     cloud_.resetForceImpulse();
+    const double cpu1 = profile_ ? threadCpu() : 0;
+    const scalar dragK = cpu_.drag - drag0;
+    const scalar force0 = force_->cpuTime();
     // The DEM covers the step to tEnd exactly (clocks kept in step)
     const label nSteps = cloud_.subCycle(tEnd - cloud_.time());
+    if (profile_)
+    {
+        const scalar inDem = force_->cpuTime() - force0;
+        cpu_.interpolation += cpu1 - cpu0 - dragK;
+        cpu_.dem += threadCpu() - cpu1 - inDem;
+        cpu_.drag += inDem;
+        ++cpu_.fluidSteps;
+        cpu_.demSteps += nSteps;
+    }
     updateVoidFraction();
+    const double cpu2 = profile_ ? threadCpu() : 0;
     if (twoWay_)
     {
         exchangeMomentum(dtFluid);
@@ -237,8 +268,28 @@ Foam::label Foam::vansCoupling::evolve(const scalar tEnd)
             << drag_->alphaMin() << ", " << nOutside_
             << " particles outside the mesh" << endl;
     }
+    const double cpu3 = profile_ ? threadCpu() : 0;
     gas_.solve();
+    if (profile_)
+    {
+        cpu_.exchange += cpu3 - cpu2;
+        cpu_.fluid += threadCpu() - cpu3;
+    }
     return nSteps;
+}
+
+
+void Foam::vansCoupling::profile(const bool on)
+{
+    profile_ = on;
+    force_->profile(on);
+}
+
+
+void Foam::vansCoupling::resetCpuTime()
+{
+    cpu_ = cpuTimes();
+    force_->resetCpuTime();
 }
 
 

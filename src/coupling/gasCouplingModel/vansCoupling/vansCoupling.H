@@ -87,10 +87,39 @@ SourceFiles
 namespace Foam
 {
 
+class gasParticleForce;
+
 class vansCoupling
 :
     public gasCouplingModel
 {
+public:
+
+    //- CPU seconds of this thread in the parts of the fluid steps
+    //- (profiling, off by default: two clock reads per part)
+    struct cpuTimes
+    {
+        //- DEM sub-steps, less the gas force evaluated within them
+        scalar dem = 0;
+        //- Migration and locate
+        scalar locate = 0;
+        //- Weights, solid fraction and gas fraction
+        scalar voidFraction = 0;
+        //- Gas fields to the particles (with the Sauter diameters)
+        scalar interpolation = 0;
+        //- The gas force: drag coefficients and the per-step force
+        scalar drag = 0;
+        //- Impulses and coefficients spread to Fp and Ksl
+        scalar exchange = 0;
+        //- The PIMPLE step of the gas
+        scalar fluid = 0;
+        //- Fluid steps and DEM steps timed
+        label fluidSteps = 0;
+        label demSteps = 0;
+    };
+
+private:
+
     const bool twoWay_;
     vansGas gas_;
     autoPtr<dragModel> drag_;
@@ -108,6 +137,12 @@ class vansCoupling
     label nOutside_;
     //- The Courant limit asked for a deltaT below the DEM step (warned)
     mutable bool floorWarned_;
+
+    //- The gas force given to the cloud (owned by the cloud)
+    gasParticleForce* force_;
+
+    bool profile_;
+    cpuTimes cpu_;
 
     //- Locate the particles and set the gas fraction
     void updateVoidFraction();
@@ -133,6 +168,16 @@ public:
     void setDeltaT(Time& runTime) const override;
 
     const vansGas& gas() const { return gas_; }
+
+    const particleLocator& locator() const { return locator_; }
+
+    //- Accumulate cpuTimes from the next fluid step (on), or stop
+    void profile(const bool on = true);
+
+    const cpuTimes& cpuTime() const { return cpu_; }
+
+    //- Zero the accumulated times
+    void resetCpuTime();
 };
 
 } // End namespace Foam
