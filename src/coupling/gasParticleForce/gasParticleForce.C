@@ -28,13 +28,35 @@ Foam::gasParticleForce::gasParticleForce
     mu_(mu),
     g_(g),
     gasU_(p.field<vector>("gasU")),
-    gasAlpha_(p.field<scalar>("gasAlpha")),
     gasGradP_(p.field<vector>("gasGradP")),
-    gasY_(p.field<scalar>("gasY")),
+    gasK_(p.field<scalar>("gasK")),
+    gasSu_(p.addField<vector>("gasSu", "N", 0)),
     cell_(particleLocator::cellField(p)),
     profile_(false),
     cpu_(0)
 {}
+
+
+void Foam::gasParticleForce::freeze(const dem::particleStore& p)
+{
+    const label* cell = cell_.data();
+    const vector* u = gasU_.data();
+    const vector* gradP = gasGradP_.data();
+    const scalar* d = p.d();
+    scalar* K = gasK_.data();
+    vector* Su = gasSu_.data();
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        if (cell[i] < 0)
+        {
+            K[i] = 0;
+            Su[i] = Zero;
+            continue;
+        }
+        const scalar Vp = constant::mathematical::pi*d[i]*d[i]*d[i]/6.0;
+        Su[i] = K[i]*u[i] + drag_.pressureForce(Vp, gradP[i], rho_, g_);
+    }
+}
 
 
 Foam::dem::forceSuSp Foam::gasParticleForce::calcCoupled
@@ -43,23 +65,7 @@ Foam::dem::forceSuSp Foam::gasParticleForce::calcCoupled
     const label i
 ) const
 {
-    if (cell_.values()[i] < 0)
-    {
-        return {Zero, 0};
-    }
-    const scalar d = p.d()[i];
-    const vector& u = gasU_.values()[i];
-    const scalar K = drag_.K
-    (
-        rho_, mu_, d, gasAlpha_.values()[i], mag(u - p.U()[i]),
-        gasY_.values()[i]
-    );
-    const scalar Vp = constant::mathematical::pi*d*d*d/6.0;
-    return
-    {
-        K*u + drag_.pressureForce(Vp, gasGradP_.values()[i], rho_, g_),
-        K
-    };
+    return {gasSu_.values()[i], gasK_.values()[i]};
 }
 
 
@@ -71,11 +77,12 @@ void Foam::gasParticleForce::addCoupled
 ) const
 {
     const double cpu0 = profile_ ? threadCpu() : 0;
+    const vector* gasSu = gasSu_.data();
+    const scalar* K = gasK_.data();
     for (label i = 0; i < p.nOwned(); ++i)
     {
-        const dem::forceSuSp f = gasParticleForce::calcCoupled(p, i);
-        Su[i] += f.Su;
-        Sp[i] += f.Sp;
+        Su[i] += gasSu[i];
+        Sp[i] += K[i];
     }
     if (profile_) cpu_ += threadCpu() - cpu0;
 }

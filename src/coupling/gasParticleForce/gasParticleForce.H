@@ -11,12 +11,15 @@ Description
     \f]
     with K from the drag law at the particle's gas fraction, slip speed
     and relative size y = d/<d>. The gas quantities at the particle are
-    particle fields, interpolated once per fluid step (frozen over its DEM
-    sub-steps) by the coupling model: gasU [m/s], gasAlpha, gasGradP
-    [Pa/m], gasY; a particle not located in the mesh (cell -1, e.g.
-    inserted during the step) feels no gas force until it is located.
-    K is evaluated with the particle's current (predicted) velocity at
-    every DEM step.
+    particle fields, set once per fluid step (frozen over its DEM
+    sub-steps) by the coupling model: gasU [m/s], gasGradP [Pa/m] and the
+    drag coefficient gasK [kg/s], evaluated at the slip of the start of
+    the fluid step (the force K (u - v) still uses the particle's current,
+    predicted velocity, implicitly); a particle not located in the mesh
+    (cell -1, e.g. inserted during the step) feels no gas force until it
+    is located. freeze() forms S_u and S_p of every particle once per
+    fluid step (particle fields gasSu [N] and gasK), so that a DEM step
+    only adds them.
 
 SourceFiles
     gasParticleForce.C
@@ -39,9 +42,9 @@ class gasParticleForce
     const scalar mu_;
     const vector g_;
     const dem::particleField<vector>& gasU_;
-    const dem::particleField<scalar>& gasAlpha_;
     const dem::particleField<vector>& gasGradP_;
-    const dem::particleField<scalar>& gasY_;
+    dem::particleField<scalar>& gasK_;
+    dem::particleField<vector>& gasSu_;
     const dem::particleField<label>& cell_;
 
     //- CPU seconds in addCoupled (profiling, off by default)
@@ -72,6 +75,10 @@ public:
         vector* Su,
         scalar* Sp
     ) const override;
+
+    //- Form S_u = K u + F_p and S_p = K of every owned particle from the
+    //- gas fields and K (gasK) of the fluid step (zero outside the mesh)
+    void freeze(const dem::particleStore& p);
 
     //- Accumulate the CPU time of addCoupled (on), or stop
     void profile(const bool on = true) { profile_ = on; }

@@ -16,54 +16,106 @@ Foam::particleLocator::particleLocator
     maxWalk_(maxWalk),
     nSeedHits_(0),
     nWalkHits_(0),
-    nTreeSearches_(0)
+    nTreeSearches_(0),
+    nExactTests_(0)
 {
     if (maxWalk_ < 0)
     {
         FatalErrorInFunction
             << "maxWalk " << maxWalk_ << " < 0" << exit(FatalError);
     }
+    calcGeometry();
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::label Foam::particleLocator::walk(const point& p, label celli) const
+void Foam::particleLocator::calcGeometry()
 {
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
+    const pointField& pts = mesh_.points();
+    const faceList& faces = mesh_.faces();
+    const cellList& cells = mesh_.cells();
     const labelList& own = mesh_.faceOwner();
-    const labelList& nbr = mesh_.faceNeighbour();
 
+    faceNormal_.setSize(mesh_.nFaces());
+    faceOffset_.setSize(mesh_.nFaces());
+    // Largest distance of a face point from the face's plane
+    scalarList warp(mesh_.nFaces(), Zero);
+    forAll(faces, f)
+    {
+        faceNormal_[f] = Sf[f]/mag(Sf[f]);
+        faceOffset_[f] = faceNormal_[f] & Cf[f];
+        for (const label pi : faces[f])
+        {
+            warp[f] = max(warp[f], mag((faceNormal_[f] & pts[pi]) - faceOffset_[f]));
+        }
+    }
+
+    // Round-off of a signed distance: a few ulps of the coordinates
+    const scalar roundOff = 1e-12*(mag(bounds_.max()) + mag(bounds_.min()));
+    cellStart_.setSize(mesh_.nCells() + 1);
+    cellStart_[0] = 0;
+    cellFaces_.setSize(2*mesh_.nInternalFaces() + mesh_.nBoundaryFaces());
+    margin_.setSize(mesh_.nCells());
+    label e = 0;
+    forAll(cells, c)
+    {
+        scalar m = 0;
+        for (const label f : cells[c])
+        {
+            cellFaces_[e++] = (own[f] == c ? f + 1 : -(f + 1));
+            m = max(m, warp[f]);
+        }
+        cellStart_[c + 1] = e;
+        margin_[c] = m + roundOff + 1e-10*cbrt(mesh_.cellVolumes()[c]);
+        // The argument needs the cell centre inside the margin (a valid
+        // cell); otherwise every point of the cell takes the exact test
+        for (label k = cellStart_[c]; k < e; ++k)
+        {
+            if (distance(k, mesh_.cellCentres()[c]) >= -margin_[c])
+            {
+                margin_[c] = GREAT;
+            }
+        }
+    }
+}
+
+
+Foam::label Foam::particleLocator::walk(const point& p, label celli) const
+{
     for (label step = 0; step <= maxWalk_; ++step)
     {
         // Face whose plane p is farthest outside of (outward normals)
-        scalar worst = 0;
-        label worstFace = -1;
-        for (const label facei : mesh_.cells()[celli])
+        scalar worst = -GREAT;
+        label worstEntry = -1;
+        for (label e = cellStart_[celli]; e < cellStart_[celli + 1]; ++e)
         {
-            scalar s = ((p - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
-            if (own[facei] != celli)
-            {
-                s = -s;
-            }
+            const scalar s = distance(e, p);
             if (s > worst)
             {
                 worst = s;
-                worstFace = facei;
+                worstEntry = e;
             }
         }
 
-        if (worstFace < 0)
+        if (worst < -margin_[celli])
         {
+            return celli;
+        }
+        if (worst <= 0)
+        {
+            ++nExactTests_;
             return
                 mesh_.pointInCell(p, celli, polyMesh::CELL_TETS) ? celli : -1;
         }
-        if (!mesh_.isInternalFace(worstFace) || step == maxWalk_)
+        const label next = across(worstEntry, celli);
+        if (next < 0 || step == maxWalk_)
         {
             return -1;
         }
-        celli = (own[worstFace] == celli ? nbr[worstFace] : own[worstFace]);
+        celli = next;
     }
 
     return -1;
@@ -121,6 +173,7 @@ Foam::label Foam::particleLocator::locate
     nSeedHits_ = 0;
     nWalkHits_ = 0;
     nTreeSearches_ = 0;
+    nExactTests_ = 0;
 
     label nOutside = 0;
     for (label i = 0; i < n; ++i)
@@ -157,6 +210,7 @@ Foam::label Foam::particleLocator::locate(dem::particleStore& p) const
     nSeedHits_ = 0;
     nWalkHits_ = 0;
     nTreeSearches_ = 0;
+    nExactTests_ = 0;
     label nOutside = 0;
     const vector* x = p.x();
     for (label i = 0; i < p.nOwned(); ++i)

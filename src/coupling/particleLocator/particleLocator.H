@@ -7,14 +7,25 @@ Description
 
     For every particle the last known cell (the seed) is tried first: a
     walk from it crosses, at each step, the face whose plane the point is
-    farthest outside of (cheap: one dot product per face), for at most
-    maxWalk steps. The cell where the point is inside all face planes is
-    confirmed with the exact test. Only if the walk fails (no seed, a
-    boundary face, too many steps, or a non-convex cell) is the cell
-    octree of meshSearch queried; points outside the mesh bounding box are
-    rejected without a search. Particles outside the mesh get -1.
-    Containment uses the same cell decomposition as polyMesh::findCell
-    (CELL_TETS), so the results agree with mesh.findCell.
+    farthest outside of (one dot product per face with the face planes
+    precomputed at construction), for at most maxWalk steps. A point
+    inside all face planes of a cell by more than the cell's margin is in
+    the cell without further test: the margin is the largest distance of
+    a face point from its face's plane (zero for planar faces, plus a
+    round-off allowance), and the region inside every plane by more than
+    it lies within the cell's tetrahedra (the face triangles lie within
+    the margin of their planes, and a segment from the cell centre to such
+    a point crosses none of them). Closer to a plane, the exact test
+    (polyMesh::pointInCell, CELL_TETS) decides. Only if the walk fails
+    (no seed, a boundary face, too many steps, or a non-convex cell) is
+    the cell octree of meshSearch queried; points outside the mesh
+    bounding box are rejected without a search. Particles outside the mesh
+    get -1. Containment is that of the decomposition of polyMesh::findCell
+    (CELL_TETS), so the results agree with mesh.findCell (tested on a
+    mesh with warped faces).
+
+    The face planes and the cells' face lists (compact) are available to
+    the void fraction and interpolation (plane(), cellFaces()).
 
     Located as a store, the cells are the particle field "cell" (declared
     by the first locate), which follows the particles through insertion,
@@ -67,14 +78,32 @@ class particleLocator
         //- Maximum number of walk steps from the seed
         label maxWalk_;
 
+        //- Face planes: unit normal (out of the owner) and offset, the
+        //  signed distance of x being n & x - offset
+        List<vector> faceNormal_;
+        scalarList faceOffset_;
+
+        //- The faces of each cell, compact: entries cellStart_[c] to
+        //  cellStart_[c+1] of cellFaces_, the face label f as f + 1 where
+        //  c owns f and as -(f + 1) where it is f's neighbour
+        labelList cellStart_;
+        labelList cellFaces_;
+
+        //- Per cell: inside every face plane by more than this is inside
+        scalarList margin_;
+
         //- Statistics of the last locate(): seed hits, neighbour hits,
-        //  tree searches
+        //  tree searches, exact tests
         mutable label nSeedHits_;
         mutable label nWalkHits_;
         mutable label nTreeSearches_;
+        mutable label nExactTests_;
 
 
     // Private Member Functions
+
+        //- Planes, compact face lists and margins
+        void calcGeometry();
 
         //- Walk from celli; the cell containing p, or -1 if the walk fails
         label walk(const point& p, label celli) const;
@@ -101,6 +130,47 @@ public:
 
         const polyMesh& mesh() const { return mesh_; }
         const meshSearch& search() const { return search_; }
+
+        // Geometry
+
+            //- Signed distance of x from the plane of face entry e of
+            //- cellFaces() (positive outside the cell of the entry)
+            scalar distance(const label e, const point& x) const
+            {
+                const label f = faceOf(e);
+                const scalar s = (faceNormal_[f] & x) - faceOffset_[f];
+                return cellFaces_[e] > 0 ? s : -s;
+            }
+
+            //- Outward unit normal of face entry e
+            vector normal(const label e) const
+            {
+                const vector& n = faceNormal_[faceOf(e)];
+                return cellFaces_[e] > 0 ? n : -n;
+            }
+
+            //- Face label of face entry e
+            label faceOf(const label e) const
+            {
+                return (cellFaces_[e] > 0 ? cellFaces_[e] : -cellFaces_[e]) - 1;
+            }
+
+            //- The cell on the other side of face entry e of cell celli (-1:
+            //- a boundary face)
+            label across(const label e, const label celli) const
+            {
+                const label f = faceOf(e);
+                if (f >= mesh_.nInternalFaces()) return -1;
+                const label o = mesh_.faceOwner()[f];
+                return o == celli ? mesh_.faceNeighbour()[f] : o;
+            }
+
+            //- Face entries of cell celli: cellStart()[celli] to
+            //- cellStart()[celli + 1]
+            const labelList& cellStart() const { return cellStart_; }
+
+            //- Inside every face plane of celli by more than this: inside
+            scalar margin(const label celli) const { return margin_[celli]; }
 
         //- Cell containing p, -1 outside; seed: last known cell or -1
         label findCell(const point& p, const label seed = -1) const;
@@ -131,6 +201,8 @@ public:
             label nSeedHits() const { return nSeedHits_; }
             label nWalkHits() const { return nWalkHits_; }
             label nTreeSearches() const { return nTreeSearches_; }
+            //- Exact tests (points within a margin of a face plane)
+            label nExactTests() const { return nExactTests_; }
 };
 
 } // End namespace Foam

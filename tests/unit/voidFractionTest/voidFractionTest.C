@@ -11,6 +11,8 @@
 #include "particleInterpolation.H"
 #include "particleLocator.H"
 #include "particleStore.H"
+#include "interpolationCellPoint.H"
+#include "polyMeshTetDecomposition.H"
 #include "Time.H"
 #include "fvMesh.H"
 #include "volFields.H"
@@ -21,6 +23,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <random>
 #include <string>
@@ -30,8 +33,16 @@ using namespace Foam;
 namespace
 {
 
-//- A case in a fresh temp dir with a blockMesh box [0 1]x[0 .5]x[0 .25]
-//  of nx x ny x nz cells, as an fvMesh
+//- The vertices of the box [0 1]x[0 .5]x[0 .25]
+const std::string boxVertices
+(
+    "(0 0 0) (1 0 0) (1 0.5 0) (0 0.5 0)"
+    " (0 0 0.25) (1 0 0.25) (1 0.5 0.25) (0 0.5 0.25)"
+);
+
+//- A case in a fresh temp dir with a blockMesh block of nx x ny x nz
+//  cells, by default the box [0 1]x[0 .5]x[0 .25] of uniform cells, as an
+//  fvMesh
 class testCase
 {
 public:
@@ -40,7 +51,12 @@ public:
     std::unique_ptr<Time> runTime;
     std::unique_ptr<fvMesh> mesh;
 
-    testCase(const label nx, const label ny, const label nz)
+    testCase
+    (
+        const label nx, const label ny, const label nz,
+        const std::string& vertices = boxVertices,
+        const std::string& grading = "1 1 1"
+    )
     {
         char tmpl[] = "/tmp/voidFractionTestXXXXXX";
         dir = mkdtemp(tmpl);
@@ -71,10 +87,9 @@ public:
         std::ofstream(dir/"system/blockMeshDict")
             << header << " object blockMeshDict; }\n"
                "convertToMeters 1;\n"
-               "vertices ((0 0 0) (1 0 0) (1 0.5 0) (0 0.5 0)"
-               " (0 0 0.25) (1 0 0.25) (1 0.5 0.25) (0 0.5 0.25));\n"
+               "vertices (" << vertices << ");\n"
                "blocks (hex (0 1 2 3 4 5 6 7) (" << nx << ' ' << ny << ' '
-            << nz << ") simpleGrading (1 1 1));\n"
+            << nz << ") simpleGrading (" << grading << "));\n"
                "edges ();\n"
                "boundary ( walls { type wall; faces ((0 4 7 3) (1 2 6 5)"
                " (0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); } );\n";
@@ -275,6 +290,39 @@ scalar capFraction(const scalar h)
     const scalar a = 1 - h;
     return a*a*(3 - a)/4;
 }
+
+//- The box's interior points moved at random by up to amp cell sizes in
+//  each direction (warped faces); the boundary points stay
+void distort(fvMesh& mesh, const vector& h, const scalar amp, unsigned seed)
+{
+    pointField pts(mesh.points());
+    const boundBox bb(pts);
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    forAll(pts, i)
+    {
+        bool onBoundary = false;
+        for (direction c = 0; c < 3; ++c)
+        {
+            onBoundary = onBoundary
+             || mag(pts[i][c] - bb.min()[c]) < 1e-9
+             || mag(pts[i][c] - bb.max()[c]) < 1e-9;
+        }
+        if (!onBoundary)
+        {
+            pts[i] += amp*vector(h.x()*u(gen), h.y()*u(gen), h.z()*u(gen));
+        }
+    }
+    mesh.movePoints(pts);
+}
+
+//- A sheared, graded block: every cell an affine image of a box (planar
+//  faces, non-orthogonal, non-uniform)
+const std::string shearedVertices
+(
+    "(0 0 0) (1 0 0) (1.15 0.5 0) (0.15 0.5 0)"
+    " (0.05 0.025 0.25) (1.05 0.025 0.25) (1.2 0.525 0.25) (0.2 0.525 0.25)"
+);
 
 } // End anonymous namespace
 
@@ -657,7 +705,7 @@ TEST(particleInterpolation, linearFieldsCellAndCellPoint)
         EXPECT_TRUE(Up[i] == U[cell[i]]) << i;
     }
 
-    for (const particleInterpolation* interp : {&cellPoint, &cellI})
+    for (particleInterpolation* interp : {&cellPoint, &cellI})
     {
         EXPECT_EQ(interp->interpolateGradient(s, p, gp), 1);
         for (label i = 0; i < n; ++i)
@@ -668,9 +716,223 @@ TEST(particleInterpolation, linearFieldsCellAndCellPoint)
 }
 
 
+// The locator's shortcut (inside every face plane by more than the cell's
+// margin: no exact test) gives the cell of the full search
+// (polyMesh::findCell, CELL_TETS) on a mesh with warped faces, from the
+// right seed, a wrong seed (a walk) and none (the tree); both the shortcut
+// and the exact test are taken
+TEST(particleLocator, fastLocateExactOnDistortedMesh)
+{
+    testCase c(8, 6, 5);
+    fvMesh& mesh = *c.mesh;
+    distort(mesh, vector(1.0/8, 0.5/6, 0.25/5), 0.2, 11);
+    particleLocator locator(mesh);
+
+    std::mt19937 gen(13);
+    std::uniform_real_distribution<double> u(0, 1);
+    dem::particleStore p;
+    const label n = 20000;
+    for (label i = 0; i < n; ++i)
+    {
+        p.add
+        (
+            vector(1.02*u(gen) - 0.01, 0.51*u(gen) - 0.005, 0.255*u(gen) - 0.0025),
+            Zero, Zero, 0.01, 0, 2500
+        );
+    }
+    labelList expected(n);
+    label nOut = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        expected[i] = mesh.findCell(p.x()[i], polyMesh::CELL_TETS);
+        nOut += (expected[i] < 0);
+    }
+    ASSERT_GT(nOut, 0);
+
+    // No seeds (tree searches), then the right seeds
+    EXPECT_EQ(locator.locate(p), nOut);
+    const label* cell = particleLocator::cellField(p).data();
+    for (label i = 0; i < n; ++i) ASSERT_EQ(cell[i], expected[i]) << i;
+    EXPECT_EQ(locator.locate(p), nOut);
+    for (label i = 0; i < n; ++i) ASSERT_EQ(cell[i], expected[i]) << i;
+    // Most from the seed; a point in its cell's tetrahedra but beyond the
+    // plane of a warped face walks on, and the walk or the tree finds it
+    EXPECT_GT(locator.nSeedHits(), 9*(n - nOut)/10);
+    EXPECT_GT(locator.nExactTests(), 0);
+    EXPECT_LT(locator.nExactTests(), (n - nOut)/2) << "mostly the shortcut";
+
+    // Wrong seeds: a neighbour of the true cell, or a cell a few away
+    label nWalk = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (expected[i] < 0) continue;
+        const label seed = (expected[i] + 1 + i % 3) % mesh.nCells();
+        const label found = locator.findCell(p.x()[i], seed);
+        ASSERT_EQ(found, expected[i]) << i;
+        ++nWalk;
+    }
+    EXPECT_GT(nWalk, n/2);
+}
+
+
+//- Reference weights of a divided particle: each satellite point's cell
+//  by the mesh's search (its own cell when outside), counted
+static std::map<label, scalar> satelliteReference
+(
+    const fvMesh& mesh,
+    const List<vector>& offsets,
+    const point& x,
+    const scalar R,
+    const label celli
+)
+{
+    std::map<label, scalar> w;
+    for (const vector& o : offsets)
+    {
+        const label c = mesh.findCell(x + R*o, polyMesh::CELL_TETS);
+        w[c < 0 ? celli : c] += 1.0/offsets.size();
+    }
+    return w;
+}
+
+
+// The divided model's shortcuts (the whole sphere inside its cell; the
+// cell beyond a face taken without a walk) give the weights of locating
+// every satellite point by the mesh's search, on a sheared, graded mesh of
+// planar faces (where the plane walk is exact), for particles from a fifth
+// of a cell to larger than a cell; the volume is conserved to round-off
+TEST(voidFraction, dividedShortcutsEqualSatellites)
+{
+    testCase c(10, 6, 4, shearedVertices, "3 0.5 2");
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    dividedVoidFraction vf(dictFrom("type divided;"), mesh, locator);
+
+    std::mt19937 gen(17);
+    std::uniform_real_distribution<double> u(0, 1);
+    dem::particleStore p;
+    const label n = 4000;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar y = 0.5*u(gen), z = 0.25*u(gen);
+        p.add
+        (
+            vector(u(gen) + 0.3*y + 0.2*z, y + 0.1*z, z),
+            Zero, Zero, 0.01 + 0.12*u(gen), 0, 2500
+        );
+    }
+    locator.locate(p);
+    const label nOut = vf.weights(p);
+    const label* cell = particleLocator::cellField(p).data();
+    label nWhole = 0, nSplit = 0;
+    scalar Vp = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (cell[i] < 0) continue;
+        Vp += constant::mathematical::pi/6*pow3(p.d()[i]);
+        const std::map<label, scalar> ref = satelliteReference
+        (
+            mesh, vf.satelliteOffsets(), p.x()[i], 0.5*p.d()[i], cell[i]
+        );
+        const SubList<label> cells = vf.particleCells(i);
+        const SubList<scalar> w = vf.particleWeights(i);
+        ASSERT_EQ(label(ref.size()), cells.size()) << i;
+        forAll(cells, k)
+        {
+            ASSERT_EQ(ref.count(cells[k]), 1u) << i;
+            EXPECT_NEAR(w[k], ref.at(cells[k]), 1e-15) << i;
+        }
+        ++(cells.size() == 1 ? nWhole : nSplit);
+    }
+    EXPECT_GT(nWhole, n/10);
+    EXPECT_GT(nSplit, n/10);
+    EXPECT_LT(nOut, n/50);
+
+    volScalarField alphaP(makeScalar(mesh, "alphaP"));
+    vf.alphaP(alphaP);
+    EXPECT_NEAR(gSum(alphaP.primitiveField()*mesh.V().field())/Vp, 1, 1e-12);
+}
+
+
+// cellPoint with the tetrahedra found once (pyramid of the face first):
+// the value of OpenFOAM's interpolationCellPoint in the tetrahedron of the
+// full search (polyMeshTetDecomposition::findTet), on a mesh with warped
+// faces, for a scalar and a vector field
+TEST(particleInterpolation, cellPointTetsAsFullSearchOnDistortedMesh)
+{
+    testCase c(8, 6, 5);
+    fvMesh& mesh = *c.mesh;
+    distort(mesh, vector(1.0/8, 0.5/6, 0.25/5), 0.2, 19);
+    volScalarField s(makeScalar(mesh, "s"));
+    volVectorField U(makeVector(mesh, "U"));
+    forAll(mesh.C(), k)
+    {
+        const point& x = mesh.C()[k];
+        s[k] = Foam::sin(7*x.x()) + x.y()*x.z();
+        U[k] = vector(x.y(), Foam::cos(5*x.z()), x.x()*x.x());
+    }
+    s.correctBoundaryConditions();
+    U.correctBoundaryConditions();
+
+    std::mt19937 gen(23);
+    std::uniform_real_distribution<double> u(0, 1);
+    dem::particleStore p;
+    const label n = 5000;
+    for (label i = 0; i < n; ++i)
+    {
+        p.add
+        (
+            vector(u(gen), 0.5*u(gen), 0.25*u(gen)), Zero, Zero, 0.01, 0, 2500
+        );
+    }
+    particleLocator locator(mesh);
+    EXPECT_EQ(locator.locate(p), 0);
+    const label* cell = particleLocator::cellField(p).data();
+
+    particleInterpolation interp(dictFrom("interpolation cellPoint;"), mesh);
+    interpolationCellPoint<scalar> sRef(s);
+    interpolationCellPoint<vector> URef(U);
+    // Found afresh, then (moved by up to 2 % of a cell) mostly the last
+    // tetrahedra again
+    std::uniform_real_distribution<double> du(-0.002, 0.002);
+    for (label pass = 0; pass < 2; ++pass)
+    {
+        if (pass == 1)
+        {
+            const vector L(1, 0.5, 0.25);
+            for (label i = 0; i < n; ++i)
+            {
+                p.x()[i] += vector(du(gen), du(gen), du(gen));
+                for (direction c = 0; c < 3; ++c)
+                {
+                    p.x()[i][c] = min(max(p.x()[i][c], 1e-3), L[c] - 1e-3);
+                }
+            }
+            EXPECT_EQ(locator.locate(p), 0);
+        }
+        EXPECT_EQ(interp.setPositions(p), 0);
+        scalarList sp;
+        List<vector> Up;
+        interp.interpolate(s, sp);
+        interp.interpolate(U, Up);
+        for (label i = 0; i < n; ++i)
+        {
+            const point& x = p.x()[i];
+            const tetIndices tet =
+                polyMeshTetDecomposition::findTet(mesh, cell[i], x);
+            ASSERT_GE(tet.face(), 0) << i;
+            const barycentric b = tet.tet(mesh).pointToBarycentric(x);
+            EXPECT_NEAR(sp[i], sRef.interpolate(b, tet), 1e-13) << i;
+            EXPECT_LT(mag(Up[i] - URef.interpolate(b, tet)), 1e-13) << i;
+        }
+    }
+}
+
+
 // Cost for 1e5 particles (printed, not tested): CPU time (std::clock, the
 // machine is shared) of the seeded locate, each model's weights, alphaP
-// and a vector spread, and the interpolations, on 8000 cells about 4.5
+// and a vector spread, and the interpolations (the positions' cells and
+// tetrahedra once, then per field), on 8000 cells about 4.5
 // particle diameters wide, the particles moved by up to 0.5 mm since the
 // last locate
 TEST(voidFraction, cost1e5)
@@ -747,15 +1009,19 @@ TEST(voidFraction, cost1e5)
             dictFrom("interpolation " + scheme + ";"), mesh
         );
         t0 = std::clock();
-        EXPECT_EQ(interp.interpolate(U, p, Up), nOut);
+        EXPECT_EQ(interp.setPositions(p), nOut);
+        const double tSet = cpuMs(t0);
+        t0 = std::clock();
+        EXPECT_EQ(interp.interpolate(U, Up), nOut);
         const double tU = cpuMs(t0);
         t0 = std::clock();
-        EXPECT_EQ(interp.interpolateGradient(pf, p, Up), nOut);
+        EXPECT_EQ(interp.interpolateGradient(pf, Up), nOut);
         const double tGrad = cpuMs(t0);
         std::printf
         (
-            "[ cost     ] interpolation %s: U %.1f ms, grad p %.1f ms\n",
-            scheme.c_str(), tU, tGrad
+            "[ cost     ] interpolation %s: positions %.1f ms, U %.1f ms,"
+            " grad p %.1f ms\n",
+            scheme.c_str(), tSet, tU, tGrad
         );
     }
 }

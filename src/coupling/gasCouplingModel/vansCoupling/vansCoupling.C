@@ -88,6 +88,7 @@ Foam::vansCoupling::vansCoupling
     gasAlpha_(cloud.particles().addField<scalar>("gasAlpha", "", 0, 1)),
     gasGradP_(cloud.particles().addField<vector>("gasGradP", "Pa/m", 0)),
     gasY_(cloud.particles().addField<scalar>("gasY", "", 0, 1)),
+    gasK_(cloud.particles().addField<scalar>("gasK", "kg/s", 0)),
     nClipped_(0),
     nOutside_(0),
     floorWarned_(false),
@@ -177,15 +178,16 @@ void Foam::vansCoupling::interpolateToParticles()
        /gas_.alpha()
     );
     List<vector> v;
-    interpolation_.interpolate(Uflux, p, v);
+    interpolation_.setPositions(p);
+    interpolation_.interpolate(Uflux, v);
     std::copy(v.begin(), v.end(), gasU_.data());
-    interpolation_.interpolateGradient(gas_.p(), p, v);
+    interpolation_.interpolateGradient(gas_.p(), v);
     const scalar rho = gas_.rho().value();
     for (label i = 0; i < n; ++i) gasGradP_.values()[i] = rho*v[i];
     if (twoWay_)
     {
         List<scalar> a;
-        interpolation_.interpolate(gas_.alpha(), p, a);
+        interpolation_.interpolate(gas_.alpha(), a);
         std::copy(a.begin(), a.end(), gasAlpha_.data());
     }
     scalarField dSauter(mesh_.nCells());
@@ -200,6 +202,22 @@ void Foam::vansCoupling::interpolateToParticles()
         y
     );
 
+    // The drag coefficients at the slip of the start of the step
+    const double cpu0 = profile_ ? threadCpu() : 0;
+    scalarList magUr(n);
+    const vector* U = p.U();
+    for (label i = 0; i < n; ++i)
+    {
+        magUr[i] = mag(gasU_.values()[i] - U[i]);
+    }
+    UList<scalar> K(gasK_.data(), n);
+    drag_->K
+    (
+        gas_.rho().value(), gas_.rho().value()*gas_.nu().value(),
+        d, UList<scalar>(gasAlpha_.data(), n), magUr, y, K
+    );
+    force_->freeze(p);
+    if (profile_) cpu_.drag += threadCpu() - cpu0;
 }
 
 

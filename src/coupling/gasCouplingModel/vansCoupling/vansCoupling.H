@@ -18,7 +18,10 @@ Description
          cell's Sauter mean, into particle fields, frozen over the step
          (gasParticleForce); the velocity is that of the fluxes,
          reconstruct(alpha_f phi)/alpha, not the cell-centred U, which
-         oscillates next to a jump of the drag (a bed's edge);
+         oscillates next to a jump of the drag (a bed's edge); the drag
+         law's implicit coefficient K of each particle at its slip at the
+         start of the step, frozen with the gas over the step (the force
+         K (u - v) uses the current particle velocity);
       3. the DEM sub-cycles N equal steps to the end of the fluid step, N
          the fewest within the DEM step's limit (demCloud::subCycle); the
          gas force (drag law + the formulation's pressure force) acts
@@ -130,6 +133,7 @@ private:
     dem::particleField<scalar>& gasAlpha_;
     dem::particleField<vector>& gasGradP_;
     dem::particleField<scalar>& gasY_;
+    dem::particleField<scalar>& gasK_;
 
     //- Cells whose gas fraction was clipped at alphaMin (last update)
     label nClipped_;
@@ -147,7 +151,7 @@ private:
     //- Locate the particles and set the gas fraction
     void updateVoidFraction();
 
-    //- Gas quantities to the particle fields
+    //- Gas quantities to the particle fields, and the drag coefficients
     void interpolateToParticles();
 
     //- Particles' impulses and coefficients to Fp and Ksl; the balance

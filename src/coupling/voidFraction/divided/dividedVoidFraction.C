@@ -17,8 +17,9 @@ Foam::dividedVoidFraction::dividedVoidFraction
 :
     voidFractionModel(mesh, locator),
     satellites_(nPoints),
-    maxWalk_(8),
-    nPointsOutside_(0)
+    reach_(cbrt(22.0/29.0)),
+    nPointsOutside_(0),
+    maxWalk_(8)
 {
     for (const word& key : dict.toc())
     {
@@ -67,37 +68,6 @@ Foam::dividedVoidFraction::dividedVoidFraction
 void Foam::dividedVoidFraction::beginWeights()
 {
     nPointsOutside_ = 0;
-    const vectorField& Sf = mesh_.faceAreas();
-    nf_ = Sf/mag(Sf);
-}
-
-
-Foam::scalar Foam::dividedVoidFraction::farthestFace
-(
-    const point& x,
-    const label celli,
-    label& facei
-) const
-{
-    const vectorField& Cf = mesh_.faceCentres();
-    const labelList& own = mesh_.faceOwner();
-
-    scalar worst = -GREAT;
-    for (const label f : mesh_.cells()[celli])
-    {
-        // Outward signed distance of x from the face plane
-        scalar s = (x - Cf[f]) & nf_[f];
-        if (own[f] != celli)
-        {
-            s = -s;
-        }
-        if (s > worst)
-        {
-            worst = s;
-            facei = f;
-        }
-    }
-    return worst;
 }
 
 
@@ -107,25 +77,55 @@ Foam::label Foam::dividedVoidFraction::findCell
     label celli
 ) const
 {
-    const labelList& own = mesh_.faceOwner();
-    const labelList& nbr = mesh_.faceNeighbour();
-
+    const particleLocator& loc = locator_;
     for (label step = 0; step < maxWalk_; ++step)
     {
-        label facei = -1;
-        if (farthestFace(x, celli, facei) <= 0)
+        // The face whose plane x is farthest outside of
+        scalar worst = -GREAT;
+        label worstEntry = -1;
+        for (label e = loc.cellStart()[celli]; e < loc.cellStart()[celli + 1]; ++e)
+        {
+            const scalar s = loc.distance(e, x);
+            if (s > worst)
+            {
+                worst = s;
+                worstEntry = e;
+            }
+        }
+        if (worst <= 0)
         {
             return celli;
         }
-        if (!mesh_.isInternalFace(facei))
+        const label next = loc.across(worstEntry, celli);
+        if (next < 0)
         {
             // Beyond a boundary face: outside, or (non-convex domain)
             // in another part of the mesh: the locator's search decides
-            return locator_.findCell(x);
+            return loc.findCell(x);
         }
-        celli = (own[facei] == celli ? nbr[facei] : own[facei]);
+        celli = next;
     }
-    return locator_.findCell(x, celli);
+    return loc.findCell(x, celli);
+}
+
+
+bool Foam::dividedVoidFraction::clear
+(
+    const point& x,
+    const scalar reach,
+    const label celli,
+    const label facei
+) const
+{
+    const particleLocator& loc = locator_;
+    for (label e = loc.cellStart()[celli]; e < loc.cellStart()[celli + 1]; ++e)
+    {
+        if (loc.faceOf(e) != facei && !(loc.distance(e, x) < -reach))
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 
@@ -136,60 +136,78 @@ void Foam::dividedVoidFraction::addParticle
     const label celli
 )
 {
+    const particleLocator& loc = locator_;
     const scalar R = 0.5*d;
-    const vectorField& Cf = mesh_.faceCentres();
-    const labelList& own = mesh_.faceOwner();
-    const labelList& nbr = mesh_.faceNeighbour();
+    // No satellite point is farther than this from the centre (with a
+    // margin for the round-off of the points' coordinates)
+    const scalar reach = R*(reach_ + 1e-12) + 1e-15*mag(x);
 
-    // The faces whose planes the sphere crosses: only they can separate a
-    // satellite point from the cell (the others are at least R away)
+    // The faces whose planes the satellite points can cross: only they can
+    // separate a point from the cell (the others are farther than reach)
     crossing_.clear();
-    for (const label f : mesh_.cells()[celli])
+    crossingDistance_.clear();
+    crossingNormal_.clear();
+    for (label e = loc.cellStart()[celli]; e < loc.cellStart()[celli + 1]; ++e)
     {
-        const scalar s = (x - Cf[f]) & nf_[f];
-        if ((own[f] == celli ? s : -s) > -R)
+        const scalar s = loc.distance(e, x);
+        if (!(s < -reach))
         {
-            crossing_.append(f);
+            crossing_.append(e);
+            crossingDistance_.append(s);
+            crossingNormal_.append(loc.normal(e));
         }
     }
     if (crossing_.empty())
     {
+        // The whole sphere of points is in the cell
         append(celli, 1);
         return;
     }
+    // Per crossing face: the cell beyond it if every point beyond the
+    // face lies in that cell (the points are inside its other planes), -2
+    // not known yet, -1 not so
+    beyond_.setSize(crossing_.size());
+    beyond_ = -2;
 
     const label start = cells_.size();
     append(celli, 1);       // the centre, and the shares of lost points
     for (label k = 1; k < nPoints; ++k)
     {
-        const point xk(x + R*satellites_[k]);
+        // Signed distances of the point from the crossing planes, from
+        // the centre's
+        const vector o(R*satellites_[k]);
         scalar worst = 0;
-        label worstFace = -1;
-        for (const label f : crossing_)
+        label worstJ = -1;
+        forAll(crossing_, j)
         {
-            scalar s = (xk - Cf[f]) & nf_[f];
-            if (own[f] != celli)
-            {
-                s = -s;
-            }
+            const scalar s = crossingDistance_[j] + (o & crossingNormal_[j]);
             if (s > worst)
             {
                 worst = s;
-                worstFace = f;
+                worstJ = j;
             }
         }
+        const point xk(x + o);
 
         label c = celli;
-        if (worstFace >= 0)
+        if (worstJ >= 0)
         {
-            c =
-                mesh_.isInternalFace(worstFace)
-              ? findCell
-                (
-                    xk,
-                    own[worstFace] == celli ? nbr[worstFace] : own[worstFace]
-                )
-              : locator_.findCell(xk);
+            const label next = loc.across(crossing_[worstJ], celli);
+            if (next < 0)
+            {
+                c = loc.findCell(xk);
+            }
+            else
+            {
+                if (beyond_[worstJ] == -2)
+                {
+                    beyond_[worstJ] =
+                        clear(x, reach, next, loc.faceOf(crossing_[worstJ]))
+                      ? next : -1;
+                }
+                // The walk's first step ends in next, or it walks on
+                c = beyond_[worstJ] >= 0 ? next : findCell(xk, next);
+            }
         }
         if (c < 0)
         {

@@ -31,17 +31,23 @@ Description
 
     Each satellite point is located by a walk from the particle's cell
     across the face whose plane it is farthest outside of (the walk of
-    particleLocator) until it is inside all face planes of a cell: exact
-    for cells with planar faces, as blockMesh's; for warped faces the
-    planes of the face centres and area vectors decide. A point beyond a
+    particleLocator, its face planes) until it is inside all face planes
+    of a cell: exact for cells with planar faces, as blockMesh's; for
+    warped faces the planes of the face centres and area vectors decide.
+    Shortcuts that give the walk's result without walking: a particle
+    whose outer shell (radius 0.912 R) lies inside all face planes of its
+    cell puts its whole volume there; a point beyond one face goes to the
+    cell across it without a test when the outer shell lies inside all
+    other face planes of that cell (checked once per particle and face). A point beyond a
     boundary face, or a walk longer than 8 steps, is left to the
     particleLocator's search (exact; needed only where the domain is not
     convex). In a parallel run a point outside this processor's mesh goes
     to the cell of the processor that holds it (voidFractionModel's shares
     on other processors); a point outside the whole mesh (beyond a wall)
     gives its share back to the particle's own cell, so the solid volume
-    is conserved. Only the faces whose planes the sphere
+    is conserved. Only the faces whose planes the outer shell
     crosses are tested for each point (often none: no look-up at all).
+    The mesh must not move (the locator's planes are those of the start).
 
 Usage
     \verbatim
@@ -69,24 +75,36 @@ class dividedVoidFraction
     //- Offsets of the satellite points for a unit radius (the centre first)
     List<vector> satellites_;
 
+    //- Radius of the outer shell of points, for a unit radius
+    scalar reach_;
+
     //- Satellite points that fell outside the mesh at the last weights()
     label nPointsOutside_;
 
     //- Walk steps before the locator's search
     label maxWalk_;
 
-    //- Largest outward distance of x from the face planes of celli, and
-    //- that face
-    scalar farthestFace(const point& x, const label celli, label& facei) const;
+    //- Work lists: the face entries of the particle's cell whose planes
+    //- the points can cross, the centre's signed distances from them and
+    //- their outward normals, and the cell beyond each if all points
+    //- beyond that face are in it (-1 not, -2 not known yet)
+    DynamicList<label> crossing_;
+    DynamicList<scalar> crossingDistance_;
+    DynamicList<vector> crossingNormal_;
+    List<label> beyond_;
 
     //- Cell of a satellite point (-1 outside), walking from celli
     label findCell(const point& x, label celli) const;
 
-    //- Unit face normals (from the face areas at each weights())
-    vectorField nf_;
-
-    //- Work list: the faces of the particle's cell its sphere crosses
-    DynamicList<label> crossing_;
+    //- Whether the sphere of radius reach at x lies inside every face
+    //- plane of celli except that of facei (by more than nothing)
+    bool clear
+    (
+        const point& x,
+        const scalar reach,
+        const label celli,
+        const label facei
+    ) const;
 
     void beginWeights() override;
     void addParticle(const point& x, const scalar d, const label celli) override;

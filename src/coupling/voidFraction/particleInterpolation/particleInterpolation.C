@@ -1,4 +1,6 @@
 #include "particleInterpolation.H"
+#include "voidFractionModel.H"
+#include "tetIndices.H"
 #include "fvcGrad.H"
 
 Foam::particleInterpolation::particleInterpolation
@@ -8,7 +10,8 @@ Foam::particleInterpolation::particleInterpolation
 )
 :
     mesh_(mesh),
-    scheme_(dict.getOrDefault<word>("interpolation", "cell"))
+    scheme_(dict.getOrDefault<word>("interpolation", "cell")),
+    nOutside_(0)
 {
     if (scheme_ != "cell" && scheme_ != "cellPoint")
     {
@@ -16,16 +19,158 @@ Foam::particleInterpolation::particleInterpolation
             << "Unknown interpolation " << scheme_
             << " (valid: cell, cellPoint)" << exit(FatalIOError);
     }
+    if (scheme_ == "cellPoint")
+    {
+        // The tetrahedron decomposition's base points, as
+        // interpolationCellPoint
+        (void)mesh_.tetBasePtIs();
+    }
+}
+
+
+void Foam::particleInterpolation::findTet
+(
+    const point& x,
+    const label celli,
+    tetIndices& best,
+    barycentric& b
+) const
+{
+    const cell& cFaces = mesh_.cells()[celli];
+    const point& C = mesh_.cellCentres()[celli];
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+
+    // The face of the pyramid containing x: the largest fraction of the
+    // way from the centre to the face's plane (the sign of S_f cancels)
+    label first = 0;
+    scalar lambdaMax = -GREAT;
+    forAll(cFaces, k)
+    {
+        const label f = cFaces[k];
+        const scalar lambda = ((x - C) & Sf[f])/((Cf[f] - C) & Sf[f]);
+        if (lambda > lambdaMax)
+        {
+            lambdaMax = lambda;
+            first = k;
+        }
+    }
+
+    // Its tetrahedra first, then all (the one with the largest smallest
+    // coordinate, >= 0 inside)
+    scalar mBest = -GREAT;
+    for (label pass = 0; pass < 2 && mBest < 0; ++pass)
+    {
+        forAll(cFaces, k)
+        {
+            if ((pass == 0) != (k == first)) continue;
+            const label facei = cFaces[k];
+            const label nTets = mesh_.faces()[facei].size() - 2;
+            for (label tetPti = 1; tetPti <= nTets; ++tetPti)
+            {
+                const tetIndices tetIs(celli, facei, tetPti);
+                const barycentric bk = tetIs.tet(mesh_).pointToBarycentric(x);
+                const scalar m = cmptMin(bk);
+                if (m > mBest)
+                {
+                    mBest = m;
+                    b = bk;
+                    best = tetIs;
+                }
+            }
+            if (pass == 1 && mBest >= 0)
+            {
+                break;
+            }
+        }
+    }
+}
+
+
+bool Foam::particleInterpolation::isTetOf
+(
+    const label facei,
+    const label tetPti,
+    const label celli
+) const
+{
+    return
+        facei >= 0 && facei < mesh_.nFaces()
+     && (
+            mesh_.faceOwner()[facei] == celli
+         || (
+                mesh_.isInternalFace(facei)
+             && mesh_.faceNeighbour()[facei] == celli
+            )
+        )
+     && tetPti >= 1 && tetPti <= mesh_.faces()[facei].size() - 2;
+}
+
+
+Foam::label Foam::particleInterpolation::setPositions
+(
+    dem::particleStore& p
+)
+{
+    const label n = p.nOwned();
+    cell_.setSize(n);
+    nOutside_ = 0;
+    const bool cellPoint = (scheme_ == "cellPoint");
+    label* tetFace = nullptr;
+    label* tetPt = nullptr;
+    if (cellPoint)
+    {
+        tri_.setSize(n);
+        coordinates_.setSize(n);
+        // Cell-local labels: not migrated
+        if (!p.findField("tetFace"))
+        {
+            p.addField<label>("tetFace", "", 0, -1);
+            p.addField<label>("tetPt", "", 0, -1);
+        }
+        tetFace = p.field<label>("tetFace").data();
+        tetPt = p.field<label>("tetPt").data();
+    }
+    const label* cell = voidFractionModel::cells(p);
+    const vector* x = p.x();
+    for (label i = 0; i < n; ++i)
+    {
+        cell_[i] = cell[i];
+        if (cell[i] < 0)
+        {
+            ++nOutside_;
+            continue;
+        }
+        if (!cellPoint) continue;
+
+        // The last tetrahedron if it still holds the point
+        if (isTetOf(tetFace[i], tetPt[i], cell[i]))
+        {
+            const tetIndices tetIs(cell[i], tetFace[i], tetPt[i]);
+            const barycentric b = tetIs.tet(mesh_).pointToBarycentric(x[i]);
+            if (cmptMin(b) >= 0)
+            {
+                tri_[i] = tetIs.faceTriIs(mesh_);
+                coordinates_[i] = b;
+                continue;
+            }
+        }
+        tetIndices tetIs;
+        findTet(x[i], cell[i], tetIs, coordinates_[i]);
+        tri_[i] = tetIs.faceTriIs(mesh_);
+        tetFace[i] = tetIs.face();
+        tetPt[i] = tetIs.tetPt();
+    }
+    return nOutside_;
 }
 
 
 Foam::label Foam::particleInterpolation::interpolateGradient
 (
     const volScalarField& field,
-    const dem::particleStore& p,
     List<vector>& values
 ) const
 {
     const tmp<volVectorField> tgrad(fvc::grad(field));
-    return interpolate(tgrad(), p, values);
+    return interpolate(tgrad(), values);
 }

@@ -14,11 +14,22 @@ Description
         volPointInterpolation (interpolationCellPoint); exact for a linear
         field at interior points of a uniform mesh.
 
-    The interpolator is built once per field and call (for cellPoint that
-    is the point field); the tetrahedron of each particle is found over
-    the cell's face decomposition without any per-particle allocation,
-    and passed to interpolation<Type>::interpolate(barycentric, tetIndices).
-    Particles outside the mesh (cell -1) get zero and are counted.
+    setPositions() takes the particles' cells and, for cellPoint, finds
+    the tetrahedron of each particle and its barycentric coordinates, once
+    for all the fields interpolated at these positions: the tetrahedron
+    of the particle's last setPositions() (particle fields tetFace and
+    tetPt, which follow the particles) if it is of the same cell and
+    still holds the point (all coordinates >= 0); otherwise the face whose
+    pyramid (apex the cell centre) contains the point is the one of the
+    largest ((x - C) & S_f)/((C_f - C) & S_f), and its triangles are
+    tested first; if none contains the point, every tetrahedron of the
+    cell is tested and the one with the largest smallest barycentric
+    coordinate taken (as before the shortcut). interpolate() then needs,
+    per field, the point values (volPointInterpolation, as
+    interpolationCellPoint) and per particle the weighted sum of its
+    cell's and three points' values, which is interpolationCellPoint's
+    value to the last bit. Particles outside the mesh (cell -1) get zero
+    and are counted.
 
     Parallel: values are those of the processor's own mesh.
 
@@ -36,8 +47,9 @@ Usage
     \verbatim
         particleInterpolation interp(dict, mesh);
         List<vector> Ug;                 // kept between calls
-        interp.interpolate(U, store, Ug);
-        interp.interpolateGradient(p, store, gradP);
+        interp.setPositions(store);      // once for the fields below
+        interp.interpolate(U, Ug);
+        interp.interpolateGradient(p, gradP);
     \endverbatim
 
 SourceFiles
@@ -49,6 +61,9 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "particleStore.H"
+#include "barycentric.H"
+#include "triFace.H"
+#include "tetIndices.H"
 
 namespace Foam
 {
@@ -60,6 +75,27 @@ class particleInterpolation
     //- cell or cellPoint
     word scheme_;
 
+    //- At the positions of the last setPositions(): each particle's cell
+    //- (-1 outside) and, for cellPoint, the three face points of its
+    //- tetrahedron and its barycentric coordinates (cell centre first)
+    labelList cell_;
+    List<triFace> tri_;
+    List<barycentric> coordinates_;
+    label nOutside_;
+
+    //- Tetrahedron of x in celli and the coordinates of x
+    void findTet
+    (
+        const point& x,
+        const label celli,
+        tetIndices& tet,
+        barycentric& b
+    ) const;
+
+    //- Whether tet (face facei, point tetPti) is one of celli's
+    bool isTetOf(const label facei, const label tetPti, const label celli)
+    const;
+
 public:
 
     //- Construct reading interpolation (default cell) from dict
@@ -67,23 +103,53 @@ public:
 
     const word& scheme() const { return scheme_; }
 
-    //- Values of field at the owned particles of p (values resized to
-    //- nOwned). Returns the number of particles outside the mesh
+    //- Take the positions and cells (field "cell") of the owned particles
+    //- of p, for the following interpolate() calls. Returns the number of
+    //- particles outside the mesh
+    label setPositions(dem::particleStore& p);
+
+    //- Values of field at the positions of the last setPositions()
+    //- (values resized to their number). Returns the number outside
     template<class Type>
     label interpolate
     (
         const GeometricField<Type, fvPatchField, volMesh>& field,
-        const dem::particleStore& p,
         List<Type>& values
     ) const;
 
-    //- fvc::grad(field) (the fvSchemes' gradSchemes), interpolated
+    //- Values of field at the owned particles of p (setPositions(p) and
+    //- interpolate(field, values))
+    template<class Type>
+    label interpolate
+    (
+        const GeometricField<Type, fvPatchField, volMesh>& field,
+        dem::particleStore& p,
+        List<Type>& values
+    )
+    {
+        setPositions(p);
+        return interpolate(field, values);
+    }
+
+    //- fvc::grad(field) (the fvSchemes' gradSchemes), interpolated at the
+    //- positions of the last setPositions()
     label interpolateGradient
     (
         const volScalarField& field,
-        const dem::particleStore& p,
         List<vector>& values
     ) const;
+
+    //- fvc::grad(field) interpolated at the owned particles of p
+    label interpolateGradient
+    (
+        const volScalarField& field,
+        dem::particleStore& p,
+        List<vector>& values
+    )
+    {
+        setPositions(p);
+        return interpolateGradient(field, values);
+    }
 };
 
 } // End namespace Foam

@@ -1,67 +1,47 @@
-#include "interpolation.H"
-#include "tetIndices.H"
-#include "voidFractionModel.H"
+#include "volPointInterpolation.H"
 
 template<class Type>
 Foam::label Foam::particleInterpolation::interpolate
 (
     const GeometricField<Type, fvPatchField, volMesh>& field,
-    const dem::particleStore& p,
     List<Type>& values
 ) const
 {
-    const label n = p.nOwned();
-    const label* cell = voidFractionModel::cells(p);
-    const vector* x = p.x();
+    const label n = cell_.size();
     values.setSize(n);
+    const Field<Type>& psi = field.primitiveField();
+    if (scheme_ == "cell")
+    {
+        for (label i = 0; i < n; ++i)
+        {
+            values[i] = cell_[i] < 0 ? Zero : psi[cell_[i]];
+        }
+        return nOutside_;
+    }
 
-    autoPtr<interpolation<Type>> interp =
-        interpolation<Type>::New(scheme_, field);
-    const bool cellPoint = (scheme_ == "cellPoint");
-
-    label nOutside = 0;
+    // The point values of interpolationCellPoint
+    const tmp<GeometricField<Type, pointPatchField, pointMesh>> tpsip =
+        volPointInterpolation::New(mesh_).interpolate
+        (
+            field,
+            "volPointInterpolate(" + field.name() + ')',
+            true
+        );
+    const Field<Type>& psip = tpsip().primitiveField();
     for (label i = 0; i < n; ++i)
     {
-        const label celli = cell[i];
-        if (celli < 0)
+        if (cell_[i] < 0)
         {
             values[i] = Zero;
-            ++nOutside;
+            continue;
         }
-        else if (!cellPoint)
-        {
-            values[i] = interp->interpolate(x[i], celli);
-        }
-        else
-        {
-            // The tet of the cell's decomposition containing x (the one
-            // with the largest smallest barycentric coordinate: >= 0 inside)
-            tetIndices best;
-            barycentric bBest(-GREAT, -GREAT, -GREAT, -GREAT);
-            scalar mBest = -GREAT;
-            for (const label facei : mesh_.cells()[celli])
-            {
-                const label nTets = mesh_.faces()[facei].size() - 2;
-                for (label tetPti = 1; tetPti <= nTets; ++tetPti)
-                {
-                    const tetIndices tetIs(celli, facei, tetPti);
-                    const barycentric b =
-                        tetIs.tet(mesh_).pointToBarycentric(x[i]);
-                    const scalar m = cmptMin(b);
-                    if (m > mBest)
-                    {
-                        mBest = m;
-                        bBest = b;
-                        best = tetIs;
-                    }
-                }
-                if (mBest >= 0)
-                {
-                    break;
-                }
-            }
-            values[i] = interp->interpolate(bBest, best);
-        }
+        const barycentric& b = coordinates_[i];
+        const triFace& t = tri_[i];
+        values[i] =
+            psi[cell_[i]]*b[0]
+          + psip[t[0]]*b[1]
+          + psip[t[1]]*b[2]
+          + psip[t[2]]*b[3];
     }
-    return nOutside;
+    return nOutside_;
 }
