@@ -113,13 +113,20 @@ int main(int argc, char *argv[])
     word coupling = demProperties.getOrDefault<word>("gasCoupling", "none");
     args.readIfPresent("coupling", coupling);
     demProperties.set("gasCoupling", coupling);
+    // Only the selected model's coefficients (the others would be unknown
+    // entries); a coupled model takes those of the case's twoWay
+    const dictionary twoWayCoeffs
+    (
+        demProperties.subDictOrAdd("twoWayCoeffs")
+    );
+    for (const word model : {"oneWay", "twoWay"})
+    {
+        demProperties.remove(model + "Coeffs");
+    }
     if (coupling != "none")
     {
         const word coeffs(coupling + "Coeffs");
-        if (!demProperties.found(coeffs))
-        {
-            demProperties.set(coeffs, demProperties.subDict("twoWayCoeffs"));
-        }
+        demProperties.set(coeffs, twoWayCoeffs);
         dictionary& cd = demProperties.subDict(coeffs);
         word w;
         if (args.readIfPresent("voidFraction", w))
