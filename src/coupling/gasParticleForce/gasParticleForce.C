@@ -19,7 +19,8 @@ Foam::gasParticleForce::gasParticleForce
     const scalar rho,
     const scalar mu,
     const vector& g,
-    dem::particleStore& p
+    dem::particleStore& p,
+    const bool frozen
 )
 :
     dem::particleForce("gasForce"),
@@ -29,8 +30,11 @@ Foam::gasParticleForce::gasParticleForce
     g_(g),
     gasU_(p.field<vector>("gasU")),
     gasGradP_(p.field<vector>("gasGradP")),
+    gasAlpha_(p.field<scalar>("gasAlpha")),
+    gasY_(p.field<scalar>("gasY")),
     gasK_(p.field<scalar>("gasK")),
     gasSu_(p.addField<vector>("gasSu", "N", 0)),
+    frozen_(frozen),
     cell_(particleLocator::cellField(p)),
     profile_(false),
     cpu_(0)
@@ -54,7 +58,8 @@ void Foam::gasParticleForce::freeze(const dem::particleStore& p)
             continue;
         }
         const scalar Vp = constant::mathematical::pi*d[i]*d[i]*d[i]/6.0;
-        Su[i] = K[i]*u[i] + drag_.pressureForce(Vp, gradP[i], rho_, g_);
+        Su[i] = drag_.pressureForce(Vp, gradP[i], rho_, g_);
+        if (frozen_) Su[i] += K[i]*u[i];
     }
 }
 
@@ -65,7 +70,17 @@ Foam::dem::forceSuSp Foam::gasParticleForce::calcCoupled
     const label i
 ) const
 {
-    return {gasSu_.values()[i], gasK_.values()[i]};
+    if (frozen_ || cell_.values()[i] < 0)
+    {
+        return {gasSu_.values()[i], gasK_.values()[i]};
+    }
+    const vector& u = gasU_.values()[i];
+    const scalar K = drag_.K
+    (
+        rho_, mu_, p.d()[i], gasAlpha_.values()[i], mag(u - p.U()[i]),
+        gasY_.values()[i]
+    );
+    return {gasSu_.values()[i] + K*u, K};
 }
 
 
@@ -77,12 +92,26 @@ void Foam::gasParticleForce::addCoupled
 ) const
 {
     const double cpu0 = profile_ ? threadCpu() : 0;
+    const label n = p.nOwned();
     const vector* gasSu = gasSu_.data();
-    const scalar* K = gasK_.data();
-    for (label i = 0; i < p.nOwned(); ++i)
+    if (frozen_)
     {
-        Su[i] += gasSu[i];
-        Sp[i] += K[i];
+        const scalar* K = gasK_.data();
+        for (label i = 0; i < n; ++i)
+        {
+            Su[i] += gasSu[i];
+            Sp[i] += K[i];
+        }
+    }
+    else
+    {
+        // K at the current slip, particle by particle
+        for (label i = 0; i < n; ++i)
+        {
+            const dem::forceSuSp f = gasParticleForce::calcCoupled(p, i);
+            Su[i] += f.Su;
+            Sp[i] += f.Sp;
+        }
     }
     if (profile_) cpu_ += threadCpu() - cpu0;
 }

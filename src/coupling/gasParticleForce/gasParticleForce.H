@@ -12,14 +12,19 @@ Description
     with K from the drag law at the particle's gas fraction, slip speed
     and relative size y = d/<d>. The gas quantities at the particle are
     particle fields, set once per fluid step (frozen over its DEM
-    sub-steps) by the coupling model: gasU [m/s], gasGradP [Pa/m] and the
-    drag coefficient gasK [kg/s], evaluated at the slip of the start of
-    the fluid step (the force K (u - v) still uses the particle's current,
-    predicted velocity, implicitly); a particle not located in the mesh
-    (cell -1, e.g. inserted during the step) feels no gas force until it
-    is located. freeze() forms S_u and S_p of every particle once per
-    fluid step (particle fields gasSu [N] and gasK), so that a DEM step
-    only adds them.
+    sub-steps) by the coupling model: gasU [m/s], gasAlpha, gasGradP
+    [Pa/m], gasY; a particle not located in the mesh (cell -1, e.g.
+    inserted during the step) feels no gas force until it is located.
+    K is evaluated (the coupling's dragUpdate):
+      - demStep: at every DEM step, with the particle's current
+        (predicted) velocity in the slip;
+      - fluidStep: once per fluid step, by the coupling, at the slip of
+        the start of the step (particle field gasK [kg/s]), frozen with the
+        gas fields; the force K (u - v) still uses the particle's current
+        velocity, implicitly.
+    freeze() forms, once per fluid step, the pressure force (demStep) or
+    the whole S_u (fluidStep) of every particle (particle field gasSu
+    [N]), so that a DEM step adds at most K u to it.
 
 SourceFiles
     gasParticleForce.C
@@ -43,8 +48,13 @@ class gasParticleForce
     const vector g_;
     const dem::particleField<vector>& gasU_;
     const dem::particleField<vector>& gasGradP_;
+    const dem::particleField<scalar>& gasAlpha_;
+    const dem::particleField<scalar>& gasY_;
     dem::particleField<scalar>& gasK_;
     dem::particleField<vector>& gasSu_;
+
+    //- K once per fluid step (gasK, set by the coupling), not per DEM step
+    const bool frozen_;
     const dem::particleField<label>& cell_;
 
     //- CPU seconds in addCoupled (profiling, off by default)
@@ -60,7 +70,8 @@ public:
         const scalar rho,
         const scalar mu,
         const vector& g,
-        dem::particleStore& p
+        dem::particleStore& p,
+        const bool frozen
     );
 
     dem::forceSuSp calcCoupled
@@ -76,9 +87,13 @@ public:
         scalar* Sp
     ) const override;
 
-    //- Form S_u = K u + F_p and S_p = K of every owned particle from the
-    //- gas fields and K (gasK) of the fluid step (zero outside the mesh)
+    //- Once per fluid step, after the gas fields (and, fluidStep, gasK):
+    //- S_u = K u + F_p (fluidStep) or F_p (demStep) of every owned
+    //- particle, zero outside the mesh
     void freeze(const dem::particleStore& p);
+
+    //- Whether K is frozen over the fluid step
+    bool frozen() const { return frozen_; }
 
     //- Accumulate the CPU time of addCoupled (on), or stop
     void profile(const bool on = true) { profile_ = on; }

@@ -15,7 +15,9 @@ Description
     round-off allowance), and the region inside every plane by more than
     it lies within the cell's tetrahedra (the face triangles lie within
     the margin of their planes, and a segment from the cell centre to such
-    a point crosses none of them). Closer to a plane, the exact test
+    a point crosses none of them; a cell whose centre is not itself inside
+    by the margin always takes the exact test). Closer to a plane, the
+    exact test
     (polyMesh::pointInCell, CELL_TETS) decides. Only if the walk fails
     (no seed, a boundary face, too many steps, or a non-convex cell) is
     the cell octree of meshSearch queried; points outside the mesh

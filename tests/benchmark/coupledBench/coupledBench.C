@@ -16,14 +16,14 @@ Description
     and their ratios to the DEM time.
 
     The options override demProperties: -coupling (none, oneWay, twoWay),
-    -voidFraction, -interpolation, -drag. With gasCoupling none only the
-    DEM part is timed (the granular integrator of the same bed), and the
-    solver's locate of removeLost.
+    -voidFraction, -interpolation, -drag, -dragUpdate. With gasCoupling
+    none only the DEM part is timed (the granular integrator of the same
+    bed), and the solver's locate of removeLost.
 
 Usage
     coupledBench [-case dir] [-warmup W] [-steps S] [-nSub N]
         [-coupling word] [-voidFraction word] [-interpolation word]
-        [-drag word]
+        [-drag word] [-dragUpdate demStep|fluidStep]
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
@@ -80,6 +80,7 @@ int main(int argc, char *argv[])
     argList::addOption("voidFraction", "word", "centre, divided, kernel");
     argList::addOption("interpolation", "word", "cell, cellPoint");
     argList::addOption("drag", "word", "drag law");
+    argList::addOption("dragUpdate", "word", "demStep or fluidStep");
     #include "setRootCase.H"
     #include "createTime.H"
 
@@ -136,10 +137,8 @@ int main(int argc, char *argv[])
             cd.set("voidFraction", vf);
         }
         if (args.readIfPresent("interpolation", w)) cd.set("interpolation", w);
-        if (args.readIfPresent("drag", w))
-        {
-            cd.set("drag", w);
-        }
+        if (args.readIfPresent("drag", w)) cd.set("drag", w);
+        if (args.readIfPresent("dragUpdate", w)) cd.set("dragUpdate", w);
     }
     static_cast<dictionary&>(demProperties).name() =
         runTime.globalPath()/runTime.constant()/"demProperties";

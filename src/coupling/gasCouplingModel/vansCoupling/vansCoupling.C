@@ -32,7 +32,7 @@ const Foam::dictionary& checked(const Foam::dictionary& dict)
     Foam::wordList known
     ({
         "formulation", "drag", "dragModel", "alphaMin", "voidFraction",
-        "interpolation"
+        "interpolation", "dragUpdate"
     });
     for (const char* key : {"drag", "dragModel"})
     {
@@ -51,6 +51,22 @@ Foam::dictionary voidFractionDict(const Foam::dictionary& dict)
     d.add("type", Foam::word("centre"));
     return d;
 }
+
+//- dragUpdate: true for fluidStep (K frozen over the fluid step), false
+//- for demStep (the default)
+bool frozenDrag(const Foam::dictionary& dict)
+{
+    const Foam::word w = dict.getOrDefault<Foam::word>("dragUpdate", "demStep");
+    if (w != "demStep" && w != "fluidStep")
+    {
+        FatalIOErrorInFunction(dict)
+            << "dragUpdate " << w << " in " << dict.name()
+            << ": valid are demStep (the drag coefficient at every DEM step)"
+            << " and fluidStep (once per fluid step)" << Foam::exit(Foam::FatalIOError);
+    }
+    return w == "fluidStep";
+}
+
 
 Foam::vector gravity(const Foam::fvMesh& mesh)
 {
@@ -99,13 +115,15 @@ Foam::vansCoupling::vansCoupling
     (
         drag_(), gas_.rho().value(),
         gas_.rho().value()*gas_.nu().value(), gravity(mesh),
-        cloud.particles()
+        cloud.particles(), frozenDrag(dict)
     );
     cloud.addForce(autoPtr<dem::particleForce>(force_));
     Info<< "    gas: rho " << gas_.rho().value() << " kg/m^3, nu "
         << gas_.nu().value() << " m^2/s, formulation "
         << dragModel::formulationNames[drag_->form()] << ", drag "
-        << drag_->type() << ", alphaMin " << drag_->alphaMin()
+        << drag_->type() << " (coefficient per "
+        << (force_->frozen() ? "fluid" : "DEM") << " step), alphaMin "
+        << drag_->alphaMin()
         << (twoWay ? "" : "; one-way: the gas does not feel the particles")
         << endl;
     // The gas fraction of the particles present at the start (an initial
@@ -202,20 +220,23 @@ void Foam::vansCoupling::interpolateToParticles()
         y
     );
 
-    // The drag coefficients at the slip of the start of the step
+    // fluidStep: the drag coefficients at the slip of the start of the step
     const double cpu0 = profile_ ? threadCpu() : 0;
-    scalarList magUr(n);
-    const vector* U = p.U();
-    for (label i = 0; i < n; ++i)
+    if (force_->frozen())
     {
-        magUr[i] = mag(gasU_.values()[i] - U[i]);
+        scalarList magUr(n);
+        const vector* U = p.U();
+        for (label i = 0; i < n; ++i)
+        {
+            magUr[i] = mag(gasU_.values()[i] - U[i]);
+        }
+        UList<scalar> K(gasK_.data(), n);
+        drag_->K
+        (
+            gas_.rho().value(), gas_.rho().value()*gas_.nu().value(),
+            d, UList<scalar>(gasAlpha_.data(), n), magUr, y, K
+        );
     }
-    UList<scalar> K(gasK_.data(), n);
-    drag_->K
-    (
-        gas_.rho().value(), gas_.rho().value()*gas_.nu().value(),
-        d, UList<scalar>(gasAlpha_.data(), n), magUr, y, K
-    );
     force_->freeze(p);
     if (profile_) cpu_.drag += threadCpu() - cpu0;
 }
