@@ -1,6 +1,17 @@
 #include "gasParticleForce.H"
 #include "particleLocator.H"
 #include "mathematicalConstants.H"
+#include <ctime>
+
+namespace
+{
+double threadCpu()
+{
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9*ts.tv_nsec;
+}
+}
 
 Foam::gasParticleForce::gasParticleForce
 (
@@ -8,7 +19,8 @@ Foam::gasParticleForce::gasParticleForce
     const scalar rho,
     const scalar mu,
     const vector& g,
-    dem::particleStore& p
+    dem::particleStore& p,
+    const bool frozen
 )
 :
     dem::particleForce("gasForce"),
@@ -17,11 +29,39 @@ Foam::gasParticleForce::gasParticleForce
     mu_(mu),
     g_(g),
     gasU_(p.field<vector>("gasU")),
-    gasAlpha_(p.field<scalar>("gasAlpha")),
     gasGradP_(p.field<vector>("gasGradP")),
+    gasAlpha_(p.field<scalar>("gasAlpha")),
     gasY_(p.field<scalar>("gasY")),
-    cell_(particleLocator::cellField(p))
+    gasK_(p.field<scalar>("gasK")),
+    gasSu_(p.addField<vector>("gasSu", "N", 0)),
+    frozen_(frozen),
+    cell_(particleLocator::cellField(p)),
+    profile_(false),
+    cpu_(0)
 {}
+
+
+void Foam::gasParticleForce::freeze(const dem::particleStore& p)
+{
+    const label* cell = cell_.data();
+    const vector* u = gasU_.data();
+    const vector* gradP = gasGradP_.data();
+    const scalar* d = p.d();
+    scalar* K = gasK_.data();
+    vector* Su = gasSu_.data();
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        if (cell[i] < 0)
+        {
+            K[i] = 0;
+            Su[i] = Zero;
+            continue;
+        }
+        const scalar Vp = constant::mathematical::pi*d[i]*d[i]*d[i]/6.0;
+        Su[i] = drag_.pressureForce(Vp, gradP[i], rho_, g_);
+        if (frozen_) Su[i] += K[i]*u[i];
+    }
+}
 
 
 Foam::dem::forceSuSp Foam::gasParticleForce::calcCoupled
@@ -30,23 +70,17 @@ Foam::dem::forceSuSp Foam::gasParticleForce::calcCoupled
     const label i
 ) const
 {
-    if (cell_.values()[i] < 0)
+    if (frozen_ || cell_.values()[i] < 0)
     {
-        return {Zero, 0};
+        return {gasSu_.values()[i], gasK_.values()[i]};
     }
-    const scalar d = p.d()[i];
     const vector& u = gasU_.values()[i];
     const scalar K = drag_.K
     (
-        rho_, mu_, d, gasAlpha_.values()[i], mag(u - p.U()[i]),
+        rho_, mu_, p.d()[i], gasAlpha_.values()[i], mag(u - p.U()[i]),
         gasY_.values()[i]
     );
-    const scalar Vp = constant::mathematical::pi*d*d*d/6.0;
-    return
-    {
-        K*u + drag_.pressureForce(Vp, gasGradP_.values()[i], rho_, g_),
-        K
-    };
+    return {gasSu_.values()[i] + K*u, K};
 }
 
 
@@ -57,10 +91,27 @@ void Foam::gasParticleForce::addCoupled
     scalar* Sp
 ) const
 {
-    for (label i = 0; i < p.nOwned(); ++i)
+    const double cpu0 = profile_ ? threadCpu() : 0;
+    const label n = p.nOwned();
+    const vector* gasSu = gasSu_.data();
+    if (frozen_)
     {
-        const dem::forceSuSp f = gasParticleForce::calcCoupled(p, i);
-        Su[i] += f.Su;
-        Sp[i] += f.Sp;
+        const scalar* K = gasK_.data();
+        for (label i = 0; i < n; ++i)
+        {
+            Su[i] += gasSu[i];
+            Sp[i] += K[i];
+        }
     }
+    else
+    {
+        // K at the current slip, particle by particle
+        for (label i = 0; i < n; ++i)
+        {
+            const dem::forceSuSp f = gasParticleForce::calcCoupled(p, i);
+            Su[i] += f.Su;
+            Sp[i] += f.Sp;
+        }
+    }
+    if (profile_) cpu_ += threadCpu() - cpu0;
 }

@@ -11,12 +11,20 @@ Description
     \f]
     with K from the drag law at the particle's gas fraction, slip speed
     and relative size y = d/<d>. The gas quantities at the particle are
-    particle fields, interpolated once per fluid step (frozen over its DEM
+    particle fields, set once per fluid step (frozen over its DEM
     sub-steps) by the coupling model: gasU [m/s], gasAlpha, gasGradP
     [Pa/m], gasY; a particle not located in the mesh (cell -1, e.g.
     inserted during the step) feels no gas force until it is located.
-    K is evaluated with the particle's current (predicted) velocity at
-    every DEM step.
+    K is evaluated (the coupling's dragUpdate):
+      - demStep: at every DEM step, with the particle's current
+        (predicted) velocity in the slip;
+      - fluidStep: once per fluid step, by the coupling, at the slip of
+        the start of the step (particle field gasK [kg/s]), frozen with the
+        gas fields; the force K (u - v) still uses the particle's current
+        velocity, implicitly.
+    freeze() forms, once per fluid step, the pressure force (demStep) or
+    the whole S_u (fluidStep) of every particle (particle field gasSu
+    [N]), so that a DEM step adds at most K u to it.
 
 SourceFiles
     gasParticleForce.C
@@ -39,10 +47,19 @@ class gasParticleForce
     const scalar mu_;
     const vector g_;
     const dem::particleField<vector>& gasU_;
-    const dem::particleField<scalar>& gasAlpha_;
     const dem::particleField<vector>& gasGradP_;
+    const dem::particleField<scalar>& gasAlpha_;
     const dem::particleField<scalar>& gasY_;
+    dem::particleField<scalar>& gasK_;
+    dem::particleField<vector>& gasSu_;
+
+    //- K once per fluid step (gasK, set by the coupling), not per DEM step
+    const bool frozen_;
     const dem::particleField<label>& cell_;
+
+    //- CPU seconds in addCoupled (profiling, off by default)
+    bool profile_;
+    mutable scalar cpu_;
 
 public:
 
@@ -53,7 +70,8 @@ public:
         const scalar rho,
         const scalar mu,
         const vector& g,
-        dem::particleStore& p
+        dem::particleStore& p,
+        const bool frozen
     );
 
     dem::forceSuSp calcCoupled
@@ -68,6 +86,22 @@ public:
         vector* Su,
         scalar* Sp
     ) const override;
+
+    //- Once per fluid step, after the gas fields (and, fluidStep, gasK):
+    //- S_u = K u + F_p (fluidStep) or F_p (demStep) of every owned
+    //- particle, zero outside the mesh
+    void freeze(const dem::particleStore& p);
+
+    //- Whether K is frozen over the fluid step
+    bool frozen() const { return frozen_; }
+
+    //- Accumulate the CPU time of addCoupled (on), or stop
+    void profile(const bool on = true) { profile_ = on; }
+
+    //- CPU seconds of this thread in addCoupled since the last reset
+    scalar cpuTime() const { return cpu_; }
+
+    void resetCpuTime() { cpu_ = 0; }
 };
 
 } // End namespace Foam

@@ -5,9 +5,18 @@
 #include "mathematicalConstants.H"
 #include "demDictRead.H"
 #include "PstreamReduceOps.H"
+#include <ctime>
 
 namespace
 {
+double threadCpu()
+{
+    timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9*ts.tv_nsec;
+}
+
+
 Foam::dragModel::formulation readFormulation(const Foam::dictionary& dict)
 {
     return Foam::dragModel::formulationNames.getOrDefault
@@ -23,7 +32,7 @@ const Foam::dictionary& checked(const Foam::dictionary& dict)
     Foam::wordList known
     ({
         "formulation", "drag", "dragModel", "alphaMin", "voidFraction",
-        "interpolation"
+        "interpolation", "dragUpdate"
     });
     for (const char* key : {"drag", "dragModel"})
     {
@@ -42,6 +51,22 @@ Foam::dictionary voidFractionDict(const Foam::dictionary& dict)
     d.add("type", Foam::word("centre"));
     return d;
 }
+
+//- dragUpdate: true for fluidStep (K frozen over the fluid step), false
+//- for demStep (the default)
+bool frozenDrag(const Foam::dictionary& dict)
+{
+    const Foam::word w = dict.getOrDefault<Foam::word>("dragUpdate", "demStep");
+    if (w != "demStep" && w != "fluidStep")
+    {
+        FatalIOErrorInFunction(dict)
+            << "dragUpdate " << w << " in " << dict.name()
+            << ": valid are demStep (the drag coefficient at every DEM step)"
+            << " and fluidStep (once per fluid step)" << Foam::exit(Foam::FatalIOError);
+    }
+    return w == "fluidStep";
+}
+
 
 Foam::vector gravity(const Foam::fvMesh& mesh)
 {
@@ -79,26 +104,26 @@ Foam::vansCoupling::vansCoupling
     gasAlpha_(cloud.particles().addField<scalar>("gasAlpha", "", 0, 1)),
     gasGradP_(cloud.particles().addField<vector>("gasGradP", "Pa/m", 0)),
     gasY_(cloud.particles().addField<scalar>("gasY", "", 0, 1)),
+    gasK_(cloud.particles().addField<scalar>("gasK", "kg/s", 0)),
     nClipped_(0),
     nOutside_(0),
-    floorWarned_(false)
+    floorWarned_(false),
+    force_(nullptr),
+    profile_(false)
 {
-    cloud.addForce
+    force_ = new gasParticleForce
     (
-        autoPtr<dem::particleForce>
-        (
-            new gasParticleForce
-            (
-                drag_(), gas_.rho().value(),
-                gas_.rho().value()*gas_.nu().value(), gravity(mesh),
-                cloud.particles()
-            )
-        )
+        drag_(), gas_.rho().value(),
+        gas_.rho().value()*gas_.nu().value(), gravity(mesh),
+        cloud.particles(), frozenDrag(dict)
     );
+    cloud.addForce(autoPtr<dem::particleForce>(force_));
     Info<< "    gas: rho " << gas_.rho().value() << " kg/m^3, nu "
         << gas_.nu().value() << " m^2/s, formulation "
         << dragModel::formulationNames[drag_->form()] << ", drag "
-        << drag_->type() << ", alphaMin " << drag_->alphaMin()
+        << drag_->type() << " (coefficient per "
+        << (force_->frozen() ? "fluid" : "DEM") << " step), alphaMin "
+        << drag_->alphaMin()
         << (twoWay ? "" : "; one-way: the gas does not feel the particles")
         << endl;
     // The gas fraction of the particles present at the start (an initial
@@ -111,9 +136,11 @@ Foam::vansCoupling::vansCoupling
 void Foam::vansCoupling::updateVoidFraction()
 {
     dem::particleStore& p = cloud_.particles();
+    const double cpu0 = profile_ ? threadCpu() : 0;
     // In parallel every particle first goes to the processor of its cell
     cloud_.migrateNow();
     locator_.locate(p);
+    const double cpu1 = profile_ ? threadCpu() : 0;
     nOutside_ = voidFraction_->weights(p);
     volScalarField solid
     (
@@ -145,6 +172,12 @@ void Foam::vansCoupling::updateVoidFraction()
             }
         }
     }
+    if (profile_)
+    {
+        const double cpu2 = threadCpu();
+        cpu_.locate += cpu1 - cpu0;
+        cpu_.voidFraction += cpu2 - cpu1;
+    }
 }
 
 
@@ -163,27 +196,49 @@ void Foam::vansCoupling::interpolateToParticles()
        /gas_.alpha()
     );
     List<vector> v;
-    interpolation_.interpolate(Uflux, p, v);
+    interpolation_.setPositions(p);
+    interpolation_.interpolate(Uflux, v);
     std::copy(v.begin(), v.end(), gasU_.data());
-    interpolation_.interpolateGradient(gas_.p(), p, v);
+    interpolation_.interpolateGradient(gas_.p(), v);
     const scalar rho = gas_.rho().value();
     for (label i = 0; i < n; ++i) gasGradP_.values()[i] = rho*v[i];
     if (twoWay_)
     {
         List<scalar> a;
-        interpolation_.interpolate(gas_.alpha(), p, a);
+        interpolation_.interpolate(gas_.alpha(), a);
         std::copy(a.begin(), a.end(), gasAlpha_.data());
     }
     scalarField dSauter(mesh_.nCells());
     UList<scalar> y(gasY_.data(), n);
+    const UList<scalar> d(const_cast<scalar*>(p.d()), n);
     dragModel::diameterRatios
     (
         labelUList(const_cast<label*>(cell), n),
-        UList<scalar>(const_cast<scalar*>(p.d()), n),
+        d,
         mesh_.nCells(),
         dSauter,
         y
     );
+
+    // fluidStep: the drag coefficients at the slip of the start of the step
+    const double cpu0 = profile_ ? threadCpu() : 0;
+    if (force_->frozen())
+    {
+        scalarList magUr(n);
+        const vector* U = p.U();
+        for (label i = 0; i < n; ++i)
+        {
+            magUr[i] = mag(gasU_.values()[i] - U[i]);
+        }
+        UList<scalar> K(gasK_.data(), n);
+        drag_->K
+        (
+            gas_.rho().value(), gas_.rho().value()*gas_.nu().value(),
+            d, UList<scalar>(gasAlpha_.data(), n), magUr, y, K
+        );
+    }
+    force_->freeze(p);
+    if (profile_) cpu_.drag += threadCpu() - cpu0;
 }
 
 
@@ -219,12 +274,27 @@ Foam::label Foam::vansCoupling::evolve(const scalar tEnd)
     const scalar dtFluid = mesh_.time().deltaTValue();
     // The particles are located and alpha is set for the state at the
     // start of the step: by the constructor, then at the end of each step
+    const double cpu0 = profile_ ? threadCpu() : 0;
+    const scalar drag0 = cpu_.drag;
     interpolateToParticles();
     gas_.storeUstar();
     cloud_.resetForceImpulse();
+    const double cpu1 = profile_ ? threadCpu() : 0;
+    const scalar dragK = cpu_.drag - drag0;
+    const scalar force0 = force_->cpuTime();
     // The DEM covers the step to tEnd exactly (clocks kept in step)
     const label nSteps = cloud_.subCycle(tEnd - cloud_.time());
+    if (profile_)
+    {
+        const scalar inDem = force_->cpuTime() - force0;
+        cpu_.interpolation += cpu1 - cpu0 - dragK;
+        cpu_.dem += threadCpu() - cpu1 - inDem;
+        cpu_.drag += inDem;
+        ++cpu_.fluidSteps;
+        cpu_.demSteps += nSteps;
+    }
     updateVoidFraction();
+    const double cpu2 = profile_ ? threadCpu() : 0;
     if (twoWay_)
     {
         exchangeMomentum(dtFluid);
@@ -237,8 +307,28 @@ Foam::label Foam::vansCoupling::evolve(const scalar tEnd)
             << drag_->alphaMin() << ", " << nOutside_
             << " particles outside the mesh" << endl;
     }
+    const double cpu3 = profile_ ? threadCpu() : 0;
     gas_.solve();
+    if (profile_)
+    {
+        cpu_.exchange += cpu3 - cpu2;
+        cpu_.fluid += threadCpu() - cpu3;
+    }
     return nSteps;
+}
+
+
+void Foam::vansCoupling::profile(const bool on)
+{
+    profile_ = on;
+    force_->profile(on);
+}
+
+
+void Foam::vansCoupling::resetCpuTime()
+{
+    cpu_ = cpuTimes();
+    force_->resetCpuTime();
 }
 
 

@@ -18,7 +18,12 @@ Description
          cell's Sauter mean, into particle fields, frozen over the step
          (gasParticleForce); the velocity is that of the fluxes,
          reconstruct(alpha_f phi)/alpha, not the cell-centred U, which
-         oscillates next to a jump of the drag (a bed's edge);
+         oscillates next to a jump of the drag (a bed's edge); with
+         dragUpdate fluidStep also the drag law's implicit coefficient K
+         of each particle at its slip at the start of the step, frozen
+         with the gas over the step (the force K (u - v) uses the current
+         particle velocity); with demStep (default) K is evaluated at
+         every DEM step;
       3. the DEM sub-cycles N equal steps to the end of the fluid step, N
          the fewest within the DEM step's limit (demCloud::subCycle); the
          gas force (drag law + the formulation's pressure force) acts
@@ -53,6 +58,7 @@ Usage
         alphaMin      | lower limit of the gas fraction, in (0, 1) | no  | 0.3
         voidFraction  | dictionary, see voidFractionModel     | no       | { type centre; }
         interpolation | cell or cellPoint                     | no       | cell
+        dragUpdate    | drag coefficient per demStep or fluidStep | no   | demStep
     \endtable
     \verbatim
     gasCoupling twoWay;
@@ -87,10 +93,39 @@ SourceFiles
 namespace Foam
 {
 
+class gasParticleForce;
+
 class vansCoupling
 :
     public gasCouplingModel
 {
+public:
+
+    //- CPU seconds of this thread in the parts of the fluid steps
+    //- (profiling, off by default: two clock reads per part)
+    struct cpuTimes
+    {
+        //- DEM sub-steps, less the gas force evaluated within them
+        scalar dem = 0;
+        //- Migration and locate
+        scalar locate = 0;
+        //- Weights, solid fraction and gas fraction
+        scalar voidFraction = 0;
+        //- Gas fields to the particles (with the Sauter diameters)
+        scalar interpolation = 0;
+        //- The gas force: drag coefficients and the per-step force
+        scalar drag = 0;
+        //- Impulses and coefficients spread to Fp and Ksl
+        scalar exchange = 0;
+        //- The PIMPLE step of the gas
+        scalar fluid = 0;
+        //- Fluid steps and DEM steps timed
+        label fluidSteps = 0;
+        label demSteps = 0;
+    };
+
+private:
+
     const bool twoWay_;
     vansGas gas_;
     autoPtr<dragModel> drag_;
@@ -101,6 +136,7 @@ class vansCoupling
     dem::particleField<scalar>& gasAlpha_;
     dem::particleField<vector>& gasGradP_;
     dem::particleField<scalar>& gasY_;
+    dem::particleField<scalar>& gasK_;
 
     //- Cells whose gas fraction was clipped at alphaMin (last update)
     label nClipped_;
@@ -109,10 +145,16 @@ class vansCoupling
     //- The Courant limit asked for a deltaT below the DEM step (warned)
     mutable bool floorWarned_;
 
+    //- The gas force given to the cloud (owned by the cloud)
+    gasParticleForce* force_;
+
+    bool profile_;
+    cpuTimes cpu_;
+
     //- Locate the particles and set the gas fraction
     void updateVoidFraction();
 
-    //- Gas quantities to the particle fields
+    //- Gas quantities to the particle fields, and the drag coefficients
     void interpolateToParticles();
 
     //- Particles' impulses and coefficients to Fp and Ksl; the balance
@@ -133,6 +175,16 @@ public:
     void setDeltaT(Time& runTime) const override;
 
     const vansGas& gas() const { return gas_; }
+
+    const particleLocator& locator() const { return locator_; }
+
+    //- Accumulate cpuTimes from the next fluid step (on), or stop
+    void profile(const bool on = true);
+
+    const cpuTimes& cpuTime() const { return cpu_; }
+
+    //- Zero the accumulated times
+    void resetCpuTime();
 };
 
 } // End namespace Foam
