@@ -108,6 +108,7 @@ Foam::vansCoupling::vansCoupling
     nClipped_(0),
     nOutside_(0),
     floorWarned_(false),
+    courantWarned_(false),
     force_(nullptr),
     profile_(false)
 {
@@ -337,7 +338,20 @@ void Foam::vansCoupling::setDeltaT(Time& runTime) const
     const dictionary& cd = runTime.controlDict();
     const scalar Co = gas_.CourantNumber();
     Info<< "    gas Courant number max " << Co << endl;
-    if (!cd.getOrDefault<bool>("adjustTimeStep", false)) return;
+    if (!cd.getOrDefault<bool>("adjustTimeStep", false))
+    {
+        if (Co > 1 && !courantWarned_)
+        {
+            courantWarned_ = true;
+            WarningInFunction
+                << "The gas Courant number is " << Co << " with a fixed "
+                << "deltaT " << runTime.deltaTValue() << " s: the PISO/PIMPLE "
+                << "gas solution may diverge above 1. Limit the fluid step "
+                << "in " << cd.name() << " (adjustTimeStep yes; maxCo 0.5;)"
+                << " or reduce deltaT (warned once)" << endl;
+        }
+        return;
+    }
     const scalar maxCo = cd.get<scalar>("maxCo");
     if (!(maxCo > 0))
     {

@@ -144,6 +144,8 @@ private:
     label nOutside_;
     //- The Courant limit asked for a deltaT below the DEM step (warned)
     mutable bool floorWarned_;
+    //- The gas Courant number exceeded 1 with a fixed deltaT (warned)
+    mutable bool courantWarned_;
 
     //- The gas force given to the cloud (owned by the cloud)
     gasParticleForce* force_;
