@@ -5,7 +5,9 @@
     c = load("checkpoints/demState_0.5.h5")   # dict of numpy arrays
     c["particles"]["x"], c["phases"]["name"], c["attrs"]["time"]
 
-load() verifies every dataset's checksum (verify=False skips it) and
+load() verifies every dataset's checksum (verify=False skips it: the
+positional ones and the keyed ones of the row datasets, whatever the
+number of processors that wrote the file) and
 raises CheckpointError for a missing, truncated, incomplete or corrupt
 file, with a one-line message naming the file and the object.
 
@@ -30,24 +32,60 @@ def _mix(z):
     return z ^ (z >> np.uint64(31))
 
 
-def checksum(raw):
-    """Order-independent checksum of bytes (see h5Io.H)."""
+def checksum(raw, word_offset=0):
+    """Positional checksum of bytes (see h5Io.H)."""
     b = bytes(raw)
     b += b"\0" * ((-len(b)) % 8)
     w = np.frombuffer(b, dtype="<u8")
-    k = np.arange(1, len(w) + 1, dtype=np.uint64)
+    k = np.arange(1, len(w) + 1, dtype=np.uint64) + np.uint64(word_offset)
     with np.errstate(over="ignore"):
         return int(np.sum(_mix(w + _PHI * k), dtype=np.uint64))
+
+
+def row_keys(cols):
+    """Row keys folded from key columns (2-D uint64 arrays, one row per
+    row): K = v0, then K = mix(K) ^ v for every further word."""
+    key = None
+    with np.errstate(over="ignore"):
+        for c in cols:
+            for j in range(c.shape[1]):
+                v = c[:, j]
+                key = v.copy() if key is None else (_mix(key) ^ v)
+    return key
+
+
+def keyed_checksum(a, keys):
+    """Keyed checksum of the rows of a (see h5Io.H): order independent."""
+    w = np.ascontiguousarray(a).view("<u8").reshape(len(keys), -1)
+    c = np.uint64(w.shape[1])
+    j = np.arange(1, w.shape[1] + 1, dtype=np.uint64)
+    with np.errstate(over="ignore"):
+        k = c * keys[:, None] + j[None, :]
+        return int(np.sum(_mix(w + _PHI * k), dtype=np.uint64))
+
+
+def _as_words(v):
+    a = np.ascontiguousarray(v)
+    return a.reshape(len(a), -1).view("<u8")
 
 
 def _read(ds, verify):
     v = ds[()]
     if verify and "checksum" in ds.attrs:
-        raw = v if isinstance(v, bytes) else np.ascontiguousarray(v).tobytes()
-        if isinstance(v, bytes):
-            raw = v.rstrip(b"\0")
         want = int(np.int64(ds.attrs["checksum"]).view(np.uint64))
-        if checksum(raw) != want:
+        if "checksumKey" in ds.attrs:
+            key = ds.attrs["checksumKey"]
+            key = key.decode() if isinstance(key, bytes) else key
+            got = 0
+            if len(v):
+                g = ds.parent
+                keys = row_keys([_as_words(g[n][()]) for n in key.split()])
+                got = keyed_checksum(v, keys)
+        else:
+            raw = v.rstrip(b"\0") if isinstance(v, bytes) \
+                else np.ascontiguousarray(v).tobytes()
+            got = checksum(raw)
+        if got != want:
             raise CheckpointError("%s: checksum mismatch (corrupt)" % ds.name)
     if isinstance(v, bytes):
         return v.rstrip(b"\0").decode()

@@ -2,6 +2,7 @@
 #include "PstreamReduceOps.H"
 #include "byteExchange.H"
 #include "h5Io.H"
+#include "checkpointFile.H"
 #include "OStringStream.H"
 #include "IStringStream.H"
 #include "OSspecific.H"
@@ -15,13 +16,19 @@
 #include <cerrno>
 #include <algorithm>
 #include <map>
+#include <set>
+#include <unordered_map>
 
 namespace
 {
 
-const char* const formatName = "dpmFoam DEM checkpoint";
-
 typedef std::int64_t i64;
+
+static_assert
+(
+    Foam::demCheckpoint::formatVersion == Foam::checkpointFile::formatVersion,
+    "one format version"
+);
 
 std::vector<i64> toI64(const std::vector<Foam::label>& v)
 {
@@ -55,13 +62,14 @@ std::vector<Foam::dem::massLedger::exactMass> joinExact(const std::vector<i64>& 
 }
 
 
-//- Write the first n elements of a particle field as a dataset
+//- Write this processor's n rows of a particle field (keyed by the ids)
 void writeField
 (
     Foam::h5Io::file& h,
     const std::string& path,
     const Foam::dem::particleFieldBase& f,
-    const Foam::label n
+    const Foam::label n,
+    const std::vector<std::uint64_t>& keys
 )
 {
     using namespace Foam::dem;
@@ -70,42 +78,39 @@ void writeField
     {
         case fieldKind::scalarKind:
         case fieldKind::vectorKind:
-            h.write(path, static_cast<const double*>(f.raw()), n, nc, f.info().units);
+            h.writeRows(path, static_cast<const double*>(f.raw()), n, nc, keys, "id", f.info().units);
             break;
         case fieldKind::idKind:
-            h.write(path, static_cast<const i64*>(f.raw()), n, nc, f.info().units);
+            h.writeRows(path, static_cast<const i64*>(f.raw()), n, nc, keys, "id", f.info().units);
             break;
         case fieldKind::labelKind:
         {
             const Foam::label* l = static_cast<const Foam::label*>(f.raw());
-            h.write(path, std::vector<i64>(l, l + n), f.info().units);
+            const std::vector<i64> v(l, l + n*nc);
+            h.writeRows(path, v.data(), n, nc, keys, "id", f.info().units);
             break;
         }
     }
 }
 
 
-//- Read a particle field of n elements; false if the length differs
-bool readField
+//- Read this processor's share of a particle field
+void readField
 (
-    const Foam::h5Io::file& h,
-    const std::string& path,
-    Foam::dem::particleFieldBase& f,
-    const Foam::label n
+    const Foam::checkpointFile& c,
+    Foam::dem::particleFieldBase& f
 )
 {
     using namespace Foam::dem;
     const int nc = f.nComponents();
     if (f.info().kind == fieldKind::scalarKind || f.info().kind == fieldKind::vectorKind)
     {
-        const std::vector<double> v = h.readDoubles(path, nc);
-        if (v.size() != size_t(n*nc)) return false;
+        const std::vector<double> v = c.particleDoubles(f.name(), nc);
         std::copy(v.begin(), v.end(), static_cast<double*>(f.raw()));
     }
     else
     {
-        const std::vector<i64> v = h.readInts(path, nc);
-        if (v.size() != size_t(n*nc)) return false;
+        const std::vector<i64> v = c.particleInts(f.name());
         if (f.info().kind == fieldKind::idKind)
         {
             std::copy(v.begin(), v.end(), static_cast<i64*>(f.raw()));
@@ -115,7 +120,17 @@ bool readField
             std::copy(v.begin(), v.end(), static_cast<Foam::label*>(f.raw()));
         }
     }
-    return true;
+}
+
+//- Rows of vectors from doubles
+std::vector<Foam::vector> toVectors(const std::vector<double>& d)
+{
+    std::vector<Foam::vector> v(d.size()/3);
+    for (size_t i = 0; i < v.size(); ++i)
+    {
+        v[i] = Foam::vector(d[3*i], d[3*i + 1], d[3*i + 2]);
+    }
+    return v;
 }
 
 void syncFile(const Foam::fileName& f)
@@ -183,75 +198,6 @@ Foam::fileName Foam::demCheckpoint::fileFor
 }
 
 
-void Foam::demCheckpoint::gatherState
-(
-    const dem::particleStore& p,
-    dem::demCloud::engineState& s,
-    dem::particleStore& all
-)
-{
-    using namespace dem;
-    const unsigned flags = fieldFlag::restart;
-    std::vector<char> buf;
-    byteExchange::append(buf, p.nOwned());
-    for (label i = 0; i < p.nOwned(); ++i) p.pack(i, flags, buf);
-    byteExchange::append(buf, label(s.pairXi.size()));
-    for (size_t k = 0; k < s.pairXi.size(); ++k)
-    {
-        byteExchange::append(buf, s.pairIds[2*k]);
-        byteExchange::append(buf, s.pairIds[2*k + 1]);
-        byteExchange::append(buf, s.pairXi[k]);
-    }
-    byteExchange::append(buf, label(s.wallXi.size()));
-    for (size_t k = 0; k < s.wallXi.size(); ++k)
-    {
-        byteExchange::append(buf, s.wallIds[k]);
-        byteExchange::append(buf, s.wallIndex[k]);
-        byteExchange::append(buf, s.wallFeature[k]);
-        byteExchange::append(buf, s.wallXi[k]);
-    }
-    std::vector<std::vector<char>> out(Pstream::nProcs());
-    out[Pstream::masterNo()] = buf;
-    const std::vector<std::vector<char>> in(byteExchange::exchange(out));
-    if (!Pstream::master()) return;
-
-    for (const auto& f : p.fields())
-    {
-        if (f->info().has(flags) && !all.findField(f->name())) all.addField(f->info());
-    }
-    s.pairIds.clear();
-    s.pairXi.clear();
-    s.wallIds.clear();
-    s.wallIndex.clear();
-    s.wallFeature.clear();
-    s.wallXi.clear();
-    for (const std::vector<char>& b : in)
-    {
-        const char* pos = b.data();
-        const label n = byteExchange::take<label>(pos);
-        const label i0 = all.nOwned();
-        all.resizeOwned(i0 + n);
-        for (label i = i0; i < i0 + n; ++i) all.unpackInto(i, flags, pos);
-        const label nPair = byteExchange::take<label>(pos);
-        for (label k = 0; k < nPair; ++k)
-        {
-            s.pairIds.push_back(byteExchange::take<particleStore::idType>(pos));
-            s.pairIds.push_back(byteExchange::take<particleStore::idType>(pos));
-            s.pairXi.push_back(byteExchange::take<vector>(pos));
-        }
-        const label nWall = byteExchange::take<label>(pos);
-        for (label k = 0; k < nWall; ++k)
-        {
-            s.wallIds.push_back(byteExchange::take<particleStore::idType>(pos));
-            s.wallIndex.push_back(byteExchange::take<label>(pos));
-            s.wallFeature.push_back(byteExchange::take<label>(pos));
-            s.wallXi.push_back(byteExchange::take<vector>(pos));
-        }
-    }
-    all.setNextId(p.nextId());
-}
-
-
 void Foam::demCheckpoint::write
 (
     const fileName& file,
@@ -264,28 +210,28 @@ void Foam::demCheckpoint::write
 )
 {
     cloud.prepareCheckpoint();
-    dem::demCloud::engineState s = cloud.checkpointState();
-    dem::particleStore gathered;
-    if (Pstream::parRun())
-    {
-        // One file: the master writes every processor's particles and
-        // contact histories (processor order)
-        gatherState(cloud.particles(), s, gathered);
-        if (!Pstream::master()) return;
-    }
-    const dem::particleStore& p =
-        Pstream::parRun() ? gathered : cloud.particles();
+    const dem::demCloud::engineState s = cloud.checkpointState();
+    const dem::particleStore& p = cloud.particles();
     const dem::materialTable& mats = cloud.materials();
     const label n = p.nOwned();
+    // In parallel every processor writes its rows of the one file
+    // (collective MPI-IO); the other datasets hold the master's values
+    const bool par = Pstream::parRun();
+    const label nTotal = returnReduce(n, sumOp<label>());
+    dem::particleStore::idType nextId = p.nextId();
+    if (par) reduce(nextId, maxOp<dem::particleStore::idType>());
 
-    checkDirectory(file.path());
-    const fileName tmp(file + ".tmp" + Foam::name(label(::getpid())));
+    label pid = label(::getpid());
+    if (Pstream::master()) checkDirectory(file.path());
+    // The master's process id names the temporary (after the directory)
+    Pstream::scatter(pid);
+    const fileName tmp(file + ".tmp" + Foam::name(pid));
     {
-        h5Io::file h = h5Io::file::create(tmp);
+        h5Io::file h = h5Io::file::create(tmp, par);
         const std::string dictText = toText(demDict);
 
         // Root attributes (complete last)
-        h.attribute("/", "format", std::string(formatName));
+        h.attribute("/", "format", std::string(checkpointFile::formatName));
         h.attribute("/", "formatVersion", i64(formatVersion));
         h.attribute
         (
@@ -304,8 +250,8 @@ void Foam::demCheckpoint::write
         h.attribute("/", "nBuilds", i64(s.nBuilds));
         h.attribute("/", "displacementBound", s.displacementBound);
         h.attribute("/", "initialised", i64(s.initialised));
-        h.attribute("/", "nextId", i64(p.nextId()));
-        h.attribute("/", "nParticles", i64(n));
+        h.attribute("/", "nextId", i64(nextId));
+        h.attribute("/", "nParticles", i64(nTotal));
         const vector& g = cloud.g();
         h.attribute("/", "gravity", std::vector<double>{g.x(), g.y(), g.z()});
         h.attribute("/", "demPropertiesHash", hash(dictText));
@@ -325,23 +271,49 @@ void Foam::demCheckpoint::write
             h.write("/phases/density", rho, "kg/m^3");
         }
 
-        // Particles, in store order: every restart field
+        // Particles, in store order (in parallel processor by processor):
+        // every restart field, checksums keyed by the particle ids
         h.createGroup("/particles");
-        for (const dem::particleFieldBase* f : p.fields(dem::fieldFlag::restart))
         {
-            writeField(h, "/particles/" + f->name(), *f, n);
+            const std::vector<std::uint64_t> keys(p.id(), p.id() + n);
+            for (const dem::particleFieldBase* f : p.fields(dem::fieldFlag::restart))
+            {
+                writeField(h, "/particles/" + f->name(), *f, n, keys);
+            }
         }
 
-        // Contact histories
+        // Contact histories: rows keyed by the pair's ids, the wall
+        // contact's particle id, wall and feature
         h.createGroup("/contacts");
         h.createGroup("/contacts/pair");
-        h.write("/contacts/pair/id", s.pairIds.data(), s.pairXi.size(), 2);
-        h.write("/contacts/pair/xi", s.pairXi, "m");
+        {
+            const size_t m = s.pairXi.size();
+            const std::vector<std::uint64_t> keys(h5Io::rowKeys(m, {{s.pairIds.data(), 2}}));
+            h.writeRows("/contacts/pair/id", s.pairIds.data(), m, 2, keys, "id");
+            h.writeRows
+            (
+                "/contacts/pair/xi", reinterpret_cast<const double*>(s.pairXi.data()),
+                m, 3, keys, "id", "m"
+            );
+        }
         h.createGroup("/contacts/wall");
-        h.write("/contacts/wall/id", s.wallIds);
-        h.write("/contacts/wall/wall", toI64(s.wallIndex));
-        h.write("/contacts/wall/feature", toI64(s.wallFeature));
-        h.write("/contacts/wall/xi", s.wallXi, "m");
+        {
+            const size_t m = s.wallXi.size();
+            const std::vector<i64> wall(toI64(s.wallIndex)), feature(toI64(s.wallFeature));
+            const std::vector<std::uint64_t> keys
+            (
+                h5Io::rowKeys(m, {{s.wallIds.data(), 1}, {wall.data(), 1}, {feature.data(), 1}})
+            );
+            const std::string k("id wall feature");
+            h.writeRows("/contacts/wall/id", s.wallIds.data(), m, 1, keys, k);
+            h.writeRows("/contacts/wall/wall", wall.data(), m, 1, keys, k);
+            h.writeRows("/contacts/wall/feature", feature.data(), m, 1, keys, k);
+            h.writeRows
+            (
+                "/contacts/wall/xi", reinterpret_cast<const double*>(s.wallXi.data()),
+                m, 3, keys, k, "m"
+            );
+        }
 
         // Walls
         h.createGroup("/walls");
@@ -428,8 +400,16 @@ void Foam::demCheckpoint::write
         h.attribute("/", "complete", i64(1));
         h.close();
     }
-    syncFile(tmp);
-    if (std::rename(tmp.c_str(), file.c_str()) != 0)
+    // Closed on every processor (collective): the master makes it durable
+    // and renames it
+    bool renamed = true;
+    if (Pstream::master())
+    {
+        syncFile(tmp);
+        renamed = std::rename(tmp.c_str(), file.c_str()) == 0;
+    }
+    Pstream::scatter(renamed);
+    if (!renamed)
     {
         FatalErrorInFunction
             << "Cannot rename " << tmp << " to " << file << exit(FatalError);
@@ -443,27 +423,37 @@ Foam::demCheckpoint::data Foam::demCheckpoint::read
     const dem::particleStore* layout
 )
 {
+    return readPart(file, layout, false);
+}
+
+
+Foam::demCheckpoint::data Foam::demCheckpoint::readShare
+(
+    const fileName& file,
+    const dem::particleStore* layout
+)
+{
+    return readPart(file, layout, Pstream::parRun());
+}
+
+
+Foam::demCheckpoint::data Foam::demCheckpoint::readPart
+(
+    const fileName& file,
+    const dem::particleStore* layout,
+    const bool collective
+)
+{
     data c;
     c.file = file;
-    const h5Io::file h = h5Io::file::open(file);
+    c.distributed = collective;
+    const checkpointFile cf(file, collective);
+    const h5Io::file& h = cf.h5();
     auto bad = [&](const std::string& what)
     {
         FatalErrorInFunction
             << "Checkpoint " << file << ": " << what.c_str() << exit(FatalError);
     };
-    if (!h.hasAttr("/", "format") || h.attrString("/", "format") != formatName)
-    {
-        bad("not a dpmFoam DEM checkpoint (no format attribute)");
-    }
-    if (!h.hasAttr("/", "complete") || h.attrInt("/", "complete") != 1)
-    {
-        bad("incomplete (the write did not finish): truncated or corrupt");
-    }
-    if (h.attrInt("/", "formatVersion") != formatVersion)
-    {
-        bad("format version " + std::to_string(h.attrInt("/", "formatVersion"))
-          + ", this build reads " + std::to_string(formatVersion));
-    }
     dem::demCloud::engineState& e = c.engine;
     e.time = h.attrDouble("/", "time");
     e.step = label(h.attrInt("/", "step"));
@@ -479,10 +469,11 @@ Foam::demCheckpoint::data Foam::demCheckpoint::read
     c.demPropertiesHash = h.attrString("/", "demPropertiesHash");
     c.demProperties = h.readString("/demProperties");
 
-    c.phaseNames = h.readStrings("/phases/name");
-    c.phaseDensity = h.readDoubles("/phases/density", 1);
+    c.phaseNames = cf.phaseNames();
+    c.phaseDensity = cf.phaseDensities();
 
-    const label nParticles = label(h.attrInt("/", "nParticles"));
+    // Particles: this processor's share of the rows (all when serial)
+    c.nTotal = label(cf.nParticles());
     dem::particleStore& p = c.particles;
     if (layout)
     {
@@ -491,48 +482,49 @@ Foam::demCheckpoint::data Foam::demCheckpoint::read
             if (!p.findField(f->name())) p.addField(f->info());
         }
     }
-    p.resizeOwned(nParticles);
+    const label nMine = label(cf.share().second);
+    p.resizeOwned(nMine);
     const dem::particleStore builtIn;
-    for (const dem::particleFieldBase* cf : p.fields(dem::fieldFlag::restart))
+    for (const dem::particleFieldBase* cf2 : p.fields(dem::fieldFlag::restart))
     {
-        dem::particleFieldBase& f = *p.findField(cf->name());
-        const std::string path = "/particles/" + f.name();
-        if (!h.exists(path) && !builtIn.findField(f.name()))
+        dem::particleFieldBase& f = *p.findField(cf2->name());
+        if (!cf.hasField(f.name()) && !builtIn.findField(f.name()))
         {
             WarningInFunction
                 << "Checkpoint " << file << " has no particle field "
                 << f.name().c_str() << ": it starts from its default" << endl;
             continue;
         }
-        if (!readField(h, path, f, nParticles))
-        {
-            bad("particle datasets of different lengths (corrupt)");
-        }
+        readField(cf, f);
     }
-    for (label i = 0; i < nParticles; ++i)
+    for (label i = 0; i < nMine; ++i)
     {
         const label ph = p.phase()[i];
         if (ph < 0 || ph >= label(c.phaseNames.size())) bad("bad phase index (corrupt)");
     }
     p.setMassAndInertia(scalarList(c.phaseDensity.begin(), c.phaseDensity.end()));
 
-    e.pairIds = h.readInts("/contacts/pair/id", 2);
-    e.pairXi = h.readVectors("/contacts/pair/xi");
-    e.wallIds = h.readInts("/contacts/wall/id", 1);
-    const std::vector<i64> wi = h.readInts("/contacts/wall/wall", 1);
-    const std::vector<i64> wf = h.readInts("/contacts/wall/feature", 1);
-    e.wallIndex.assign(wi.begin(), wi.end());
-    e.wallFeature.assign(wf.begin(), wf.end());
-    e.wallXi = h.readVectors("/contacts/wall/xi");
-    if
-    (
-        e.pairIds.size() != 2*e.pairXi.size()
-     || e.wallIndex.size() != e.wallIds.size()
-     || e.wallFeature.size() != e.wallIds.size()
-     || e.wallXi.size() != e.wallIds.size()
-    )
+    // Contact histories: this processor's share of the rows
     {
-        bad("contact datasets of different lengths (corrupt)");
+        const size_t m = h.rows("/contacts/pair/xi");
+        const size_t k = h.rows("/contacts/wall/xi");
+        if
+        (
+            h.rows("/contacts/pair/id") != m || h.rows("/contacts/wall/id") != k
+         || h.rows("/contacts/wall/wall") != k || h.rows("/contacts/wall/feature") != k
+        )
+        {
+            bad("contact datasets of different lengths (corrupt)");
+        }
+        const auto sp = h.share(m), sw = h.share(k);
+        e.pairIds = h.readIntRows("/contacts/pair/id", 2, sp.first, sp.second);
+        e.pairXi = toVectors(h.readDoubleRows("/contacts/pair/xi", 3, sp.first, sp.second));
+        e.wallIds = h.readIntRows("/contacts/wall/id", 1, sw.first, sw.second);
+        const std::vector<i64> wi = h.readIntRows("/contacts/wall/wall", 1, sw.first, sw.second);
+        const std::vector<i64> wf = h.readIntRows("/contacts/wall/feature", 1, sw.first, sw.second);
+        e.wallIndex.assign(wi.begin(), wi.end());
+        e.wallFeature.assign(wf.begin(), wf.end());
+        e.wallXi = toVectors(h.readDoubleRows("/contacts/wall/xi", 3, sw.first, sw.second));
     }
 
     c.wallNames = h.readStrings("/walls/name");
@@ -592,7 +584,7 @@ bool Foam::demCheckpoint::valid(const fileName& file, std::string& why)
     bool ok = true;
     try
     {
-        read(file);
+        verifyFile(file);
     }
     catch (const Foam::error& err)
     {
@@ -601,6 +593,33 @@ bool Foam::demCheckpoint::valid(const fileName& file, std::string& why)
     }
     FatalError.throwExceptions(old);
     return ok;
+}
+
+
+void Foam::demCheckpoint::verifyFile(const fileName& file)
+{
+    const checkpointFile cf(file);
+    for
+    (
+        const char* ds
+      : {
+            "/demProperties", "/phases/name", "/phases/density",
+            "/particles/id", "/particles/x", "/particles/U", "/particles/omega",
+            "/particles/f", "/particles/t", "/particles/d", "/particles/phase",
+            "/contacts/pair/id", "/contacts/pair/xi", "/contacts/wall/id",
+            "/contacts/wall/wall", "/contacts/wall/feature", "/contacts/wall/xi",
+            "/walls/name", "/walls/displacement", "/functions/names"
+        }
+    )
+    {
+        if (!cf.h5().exists(ds))
+        {
+            FatalErrorInFunction
+                << "Checkpoint " << file << " is corrupt or truncated: no "
+                << "dataset " << ds << exit(FatalError);
+        }
+    }
+    cf.h5().verify();
 }
 
 
@@ -767,37 +786,208 @@ void Foam::demCheckpoint::checkPhases
 }
 
 
+void Foam::demCheckpoint::load
+(
+    const dem::particleStore& rows,
+    dem::demCloud& cloud,
+    const bool replicated
+)
+{
+    using namespace dem;
+    particleStore& p = cloud.particles();
+    if (p.size() != p.nOwned()) p.clearGhosts();
+    if (!Pstream::parRun())
+    {
+        for (label i = 0; i < rows.nOwned(); ++i) p.addFrom(rows, i);
+    }
+    else
+    {
+        // Rows of a replicated file: the master's go out, once
+        const label n = (replicated && !Pstream::master()) ? 0 : rows.nOwned();
+        label nAll = 0;
+        const labelList own
+        (
+            cloud.ownersOfLocal(UList<point>(const_cast<point*>(rows.x()), n), nAll)
+        );
+        // Each row to its owner (outside every subdomain: the master, the
+        // guards find it), in row order; received processor by processor
+        const unsigned flags = fieldFlag::restart;
+        std::vector<std::vector<char>> out(Pstream::nProcs());
+        for (label i = 0; i < n; ++i)
+        {
+            std::vector<char>& b = out[own[i] < 0 ? Pstream::masterNo() : own[i]];
+            rows.pack(i, flags, b);
+        }
+        const std::vector<std::vector<char>> in(byteExchange::exchange(out));
+        particleStore got;
+        for (const auto& f : rows.fields())
+        {
+            if (!got.findField(f->name())) got.addField(f->info());
+        }
+        const size_t entry = got.packedSize(flags);
+        for (const std::vector<char>& b : in)
+        {
+            const char* pos = b.data();
+            const label i0 = got.nOwned();
+            got.resizeOwned(i0 + label(b.size()/entry));
+            for (label i = i0; i < got.nOwned(); ++i) got.unpackInto(i, flags, pos);
+        }
+        for (label i = 0; i < got.nOwned(); ++i) p.addFrom(got, i);
+    }
+    p.setMassAndInertia(cloud.materials().densities());
+    cloud.invalidateLists();
+}
+
+
 void Foam::demCheckpoint::addParticles(const data& d, dem::demCloud& cloud)
 {
     checkPhases(d, cloud.materials());
     dem::particleStore& p = cloud.particles();
-    if (p.size() != 0)
+    if (returnReduce(p.size(), sumOp<label>()) != 0)
     {
         FatalErrorInFunction
             << "Restart from " << d.file << " into a cloud that already has "
             << p.size() << " particles" << exit(FatalError);
     }
-    // Every processor reads the file and keeps the particles in its
-    // subdomain (a checkpoint restarts on any number of processors)
-    const labelList own
-    (
-        cloud.owners(UList<point>(const_cast<point*>(d.particles.x()), d.size()))
-    );
-    for (label i = 0; i < d.size(); ++i)
+    // A checkpoint restarts on any number of processors: each particle
+    // goes to the processor of its subdomain
+    load(d.particles, cloud, !d.distributed);
+    p.setNextId(d.nextId);
+}
+
+
+namespace
+{
+
+//- Route the contact histories of a distributed read to the processors
+//- that own their particles (a pair's to both): through the processor
+//- id % nProcs, which learns the owners of its ids (collective)
+void distributeHistories
+(
+    Foam::dem::demCloud::engineState& e,
+    const Foam::dem::particleStore& p
+)
+{
+    using namespace Foam;
+    using namespace Foam::dem;
+    typedef particleStore::idType idType;
+    const label nProcs = Pstream::nProcs();
+    auto home = [nProcs](const idType id)
     {
-        if
-        (
-            own[i] == Pstream::myProcNo()
-         || (own[i] < 0 && Pstream::master())
-        )
+        return label(std::uint64_t(id) % std::uint64_t(nProcs));
+    };
+    // Plain records (the spring as three doubles: trivially copyable)
+    struct pairRec { idType a, b, to; double xi[3]; };
+    struct wallRec { idType id; label wall, feature; double xi[3]; };
+    auto rec = [](const vector& v, double* xi)
+    {
+        xi[0] = v.x();
+        xi[1] = v.y();
+        xi[2] = v.z();
+    };
+
+    // 1. Owners of the ids, and the histories, to the ids' homes
+    std::vector<std::vector<idType>> ids(nProcs);
+    for (label i = 0; i < p.nOwned(); ++i) ids[home(p.id()[i])].push_back(p.id()[i]);
+    std::vector<std::vector<pairRec>> pairs(nProcs);
+    for (size_t k = 0; k < e.pairXi.size(); ++k)
+    {
+        const idType a = e.pairIds[2*k], b = e.pairIds[2*k + 1];
+        pairRec r{a, b, a, {0, 0, 0}};
+        rec(e.pairXi[k], r.xi);
+        pairs[home(a)].push_back(r);
+        r.to = b;
+        pairs[home(b)].push_back(r);
+    }
+    std::vector<std::vector<wallRec>> walls(nProcs);
+    for (size_t k = 0; k < e.wallXi.size(); ++k)
+    {
+        wallRec r{e.wallIds[k], e.wallIndex[k], e.wallFeature[k], {0, 0, 0}};
+        rec(e.wallXi[k], r.xi);
+        walls[home(e.wallIds[k])].push_back(r);
+    }
+    auto pack = [](std::vector<char>& b, const auto& v)
+    {
+        byteExchange::append(b, label(v.size()));
+        for (const auto& r : v) byteExchange::append(b, r);
+    };
+    std::vector<std::vector<char>> out(nProcs);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        pack(out[q], ids[q]);
+        pack(out[q], pairs[q]);
+        pack(out[q], walls[q]);
+    }
+    std::vector<std::vector<char>> in(byteExchange::exchange(out));
+
+    // 2. At the home: forward each history to its particle's owner
+    std::unordered_map<idType, label> owner;
+    std::vector<pairRec> homePairs;
+    std::vector<wallRec> homeWalls;
+    for (label q = 0; q < nProcs; ++q)
+    {
+        const char* pos = in[q].data();
+        const label nIds = byteExchange::take<label>(pos);
+        for (label k = 0; k < nIds; ++k) owner[byteExchange::take<idType>(pos)] = q;
+        const label nPairs = byteExchange::take<label>(pos);
+        for (label k = 0; k < nPairs; ++k) homePairs.push_back(byteExchange::take<pairRec>(pos));
+        const label nWalls = byteExchange::take<label>(pos);
+        for (label k = 0; k < nWalls; ++k) homeWalls.push_back(byteExchange::take<wallRec>(pos));
+    }
+    for (auto& v : pairs) v.clear();
+    for (auto& v : walls) v.clear();
+    for (const pairRec& r : homePairs)
+    {
+        auto it = owner.find(r.to);
+        if (it != owner.end()) pairs[it->second].push_back(r);
+    }
+    for (const wallRec& r : homeWalls)
+    {
+        auto it = owner.find(r.id);
+        if (it != owner.end()) walls[it->second].push_back(r);
+    }
+    for (label q = 0; q < nProcs; ++q)
+    {
+        out[q].clear();
+        pack(out[q], pairs[q]);
+        pack(out[q], walls[q]);
+    }
+    in = byteExchange::exchange(out);
+
+    // 3. The histories of this processor's particles (a pair whose two
+    // particles are both here arrives twice: kept once)
+    e.pairIds.clear();
+    e.pairXi.clear();
+    e.wallIds.clear();
+    e.wallIndex.clear();
+    e.wallFeature.clear();
+    e.wallXi.clear();
+    std::set<std::pair<idType, idType>> seen;
+    for (label q = 0; q < nProcs; ++q)
+    {
+        const char* pos = in[q].data();
+        const label nPairs = byteExchange::take<label>(pos);
+        for (label k = 0; k < nPairs; ++k)
         {
-            p.addFrom(d.particles, i);
+            const pairRec r = byteExchange::take<pairRec>(pos);
+            if (!seen.insert({r.a, r.b}).second) continue;
+            e.pairIds.push_back(r.a);
+            e.pairIds.push_back(r.b);
+            e.pairXi.push_back(vector(r.xi[0], r.xi[1], r.xi[2]));
+        }
+        const label nWalls = byteExchange::take<label>(pos);
+        for (label k = 0; k < nWalls; ++k)
+        {
+            const wallRec r = byteExchange::take<wallRec>(pos);
+            e.wallIds.push_back(r.id);
+            e.wallIndex.push_back(r.wall);
+            e.wallFeature.push_back(r.feature);
+            e.wallXi.push_back(vector(r.xi[0], r.xi[1], r.xi[2]));
         }
     }
-    p.setMassAndInertia(cloud.materials().densities());
-    p.setNextId(d.nextId);
-    cloud.invalidateLists();
 }
+
+} // End anonymous namespace
 
 
 void Foam::demCheckpoint::restore
@@ -807,12 +997,13 @@ void Foam::demCheckpoint::restore
     dem::massLedger* ledger
 )
 {
-    if (returnReduce(cloud.particles().nOwned(), sumOp<label>()) != d.size())
+    const label nCloud = returnReduce(cloud.particles().nOwned(), sumOp<label>());
+    if (nCloud != d.nTotal)
     {
         FatalErrorInFunction
             << "Restore from " << d.file << ": the cloud has "
-            << cloud.particles().nOwned() << " particles, the file "
-            << d.size() << " (call addParticles first)" << exit(FatalError);
+            << nCloud << " particles, the file "
+            << d.nTotal << " (call addParticles first)" << exit(FatalError);
     }
 
     // Walls by name; histories of walls the case does not have are dropped
@@ -833,6 +1024,7 @@ void Foam::demCheckpoint::restore
         cloud.walls()[it->second].setDisplacement(d.wallDisplacement[k]);
     }
     dem::demCloud::engineState e = d.engine;
+    if (d.distributed) distributeHistories(e, cloud.particles());
     {
         dem::demCloud::engineState w(e);
         w.wallIds.clear();
@@ -887,7 +1079,7 @@ void Foam::demCheckpoint::restart
     dem::massLedger* ledger
 )
 {
-    const data d = read(file, &cloud.particles());
+    const data d = readShare(file, &cloud.particles());
     addParticles(d, cloud);
     restore(d, cloud, ledger);
 }
@@ -900,7 +1092,8 @@ Foam::label Foam::demCheckpoint::addPacking
 )
 {
     const fileName file(dict.get<fileName>("file").expand());
-    const data d = read(file);
+    // This processor's share of the rows (every row when serial)
+    const data d = readShare(file);
     const vector offset(dict.getOrDefault<vector>("offset", Zero));
     const dem::materialTable& m = cloud.materials();
     wordList take;
@@ -908,8 +1101,13 @@ Foam::label Foam::demCheckpoint::addPacking
 
     // Map the file's phases to the case's by name
     std::vector<label> map(d.phaseNames.size(), -1);
-    std::vector<bool> used(d.phaseNames.size(), false);
-    for (label i = 0; i < d.size(); ++i) used[d.particles.phase()[i]] = true;
+    labelList used(d.phaseNames.size(), 0);
+    for (label i = 0; i < d.size(); ++i) used[d.particles.phase()[i]] = 1;
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(used, maxEqOp<label>());
+        Pstream::listCombineScatter(used);
+    }
     for (size_t k = 0; k < d.phaseNames.size(); ++k)
     {
         if (select && !take.found(word(d.phaseNames[k]))) continue;
@@ -946,23 +1144,50 @@ Foam::label Foam::demCheckpoint::addPacking
                 << exit(FatalIOError);
         }
     }
-    DynamicList<point> x;
-    DynamicList<vector> U, omega;
-    DynamicList<scalar> dia;
-    DynamicList<label> phase;
+
+    // The rows taken, with new ids in file order (those of the processors
+    // before this one first): position, velocities, diameter, phase
+    const dem::particleStore& q = d.particles;
+    std::vector<label> taken;
     for (label i = 0; i < d.size(); ++i)
     {
-        const dem::particleStore& q = d.particles;
-        const label ph = map[q.phase()[i]];
-        if (ph < 0) continue;
-        x.append(q.x()[i] + offset);
-        U.append(q.U()[i]);
-        omega.append(q.omega()[i]);
-        dia.append(q.d()[i]);
-        phase.append(ph);
+        if (map[q.phase()[i]] >= 0) taken.push_back(i);
     }
-    const label nAdded = x.size();
-    cloud.addParticles(x, U, dia, phase, omega);
+    labelList nTaken(Pstream::nProcs(), 0);
+    nTaken[Pstream::myProcNo()] = label(taken.size());
+    if (Pstream::parRun())
+    {
+        Pstream::gatherList(nTaken);
+        Pstream::scatterList(nTaken);
+    }
+    dem::particleStore::idType base = cloud.particles().nextId();
+    if (Pstream::parRun()) reduce(base, maxOp<dem::particleStore::idType>());
+    dem::particleStore::idType first = base;
+    label nAdded = 0;
+    forAll(nTaken, r)
+    {
+        if (r < Pstream::myProcNo()) first += nTaken[r];
+        nAdded += nTaken[r];
+    }
+    dem::particleStore rows;
+    for (size_t k = 0; k < taken.size(); ++k)
+    {
+        const label i = taken[k];
+        const label ph = map[q.phase()[i]];
+        if (!(q.d()[i] > 0))
+        {
+            FatalErrorInFunction
+                << "Packing " << file << ": particle " << q.id()[i]
+                << " has diameter " << q.d()[i] << exit(FatalError);
+        }
+        rows.addWithId
+        (
+            q.x()[i] + offset, q.U()[i], q.omega()[i], q.d()[i], ph,
+            m.density(ph), first + dem::particleStore::idType(k)
+        );
+    }
+    load(rows, cloud, false);
+    cloud.particles().setNextId(base + nAdded);
     Info<< "initialPacking: " << nAdded << " particles from " << file
         << " (t = " << d.engine.time << " s)" << endl;
     return nAdded;
@@ -972,25 +1197,22 @@ Foam::label Foam::demCheckpoint::addPacking
 Foam::fileName Foam::demCheckpoint::selectStart(Time& runTime)
 {
     const fileName dir = runTime.globalPath()/"checkpoints";
-    if (!isDir(dir)) return fileName::null;
-    for
-    (
-        const fileName& f
-      : Pstream::master() ? removeStaleTmp(dir) : std::vector<fileName>()
-    )
-    {
-        Info<< "Removed " << f.name() << ", a checkpoint an interrupted "
-            << "write left incomplete" << endl;
-    }
-    const word startFrom =
-        runTime.controlDict().getOrDefault<word>("startFrom", "latestTime");
+    // The master chooses and verifies the file (one dataset in memory at
+    // a time); the restart then reads it collectively
     fileName file;
-    if (startFrom == "latestTime")
+    if (Pstream::master() && isDir(dir))
     {
-        file = latestValid(dir);
-        if (file.empty())
+        for (const fileName& f : removeStaleTmp(dir))
         {
-            if (!list(dir).empty())
+            Info<< "Removed " << f.name() << ", a checkpoint an interrupted "
+                << "write left incomplete" << endl;
+        }
+        const word startFrom =
+            runTime.controlDict().getOrDefault<word>("startFrom", "latestTime");
+        if (startFrom == "latestTime")
+        {
+            file = latestValid(dir);
+            if (file.empty() && !list(dir).empty())
             {
                 WarningInFunction
                     << "No complete checkpoint in " << dir << ": the run "
@@ -998,16 +1220,23 @@ Foam::fileName Foam::demCheckpoint::selectStart(Time& runTime)
                     << " (from its lagrangian cloud, if written: a restart "
                     << "that is not exact)" << endl;
             }
-            return file;
+        }
+        else
+        {
+            file = fileFor(dir, runTime.timeName());
+            if (!isFile(file))
+            {
+                file.clear();
+            }
+            else
+            {
+                // FatalError if it is truncated or corrupt: the user chose it
+                verifyFile(file);
+            }
         }
     }
-    else
-    {
-        file = fileFor(dir, runTime.timeName());
-        if (!isFile(file)) return fileName::null;
-        // FatalError if it is truncated or corrupt: the user chose it
-        read(file);
-    }
+    if (Pstream::parRun()) Pstream::scatter(file);
+    if (file.empty()) return file;
     const h5Io::file h = h5Io::file::open(file);
     const scalar t = h.attrDouble("/", "runTime");
     const label index = label(h.attrInt("/", "timeIndex"));

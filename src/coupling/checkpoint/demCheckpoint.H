@@ -24,10 +24,24 @@ Description
     run interrupted at a checkpoint and restarted is bitwise identical to
     the uninterrupted one (which also wrote the checkpoint).
 
-    Writing is atomic: the file is written as <file>.tmp<pid>, flushed,
-    closed and renamed; the root attribute \c complete is written last.
-    Reading verifies every dataset's checksum; a truncated or corrupted
-    file is a FatalError naming the file and the object.
+    Writing is atomic: the file is written as <file>.tmp<pid> (the
+    master's pid), closed, fsync'ed and renamed by the master; the root
+    attribute \c complete is written last. Reading verifies every
+    dataset's checksum; a truncated or corrupted file is a FatalError
+    naming the file and the object.
+
+    Parallel: one file, written collectively (parallel HDF5, MPI-IO):
+    every processor writes its particles and contact histories as its
+    rows at its offset, with checksums keyed by the particle ids (and a
+    pair's ids, a wall contact's id, wall and feature) and reduced, so the
+    same state written on any number of processors has the same checksums
+    (h5Io.H). readShare() reads collectively, each processor a block of the
+    rows; addParticles() sends each particle to the processor that owns
+    it (demCloud::ownersOfLocal) and restore() each contact history to the
+    owners of its particles. So a checkpoint restarts on any number of
+    processors. The same loader (load()) adds the particles of
+    initialPacking; checkpointFile (src/fileFormats) is the one reader of
+    the format, also for the fromFile size distribution.
 
 SourceFiles
     demCheckpoint.C
@@ -53,7 +67,7 @@ class demCheckpoint
 public:
 
     //- Format version written in the root attribute formatVersion
-    static const label formatVersion = 1;
+    static const label formatVersion = 2;
 
     //- Everything a checkpoint holds
     struct data
@@ -70,9 +84,15 @@ public:
         std::vector<std::string> phaseNames;
         std::vector<double> phaseDensity;
         //- Particles: every restart field, in the saved order; mass and
-        //- inertia from the file's phase densities
+        //- inertia from the file's phase densities. Of a distributed read
+        //- this processor's share of the rows only
         dem::particleStore particles;
-        // Engine: counters and contact histories
+        //- Particles in the file
+        label nTotal = 0;
+        //- Particles and contact histories are this processor's share
+        //- of the file's rows (readShare in parallel)
+        bool distributed = false;
+        // Engine: counters and contact histories (distributed: a share)
         dem::demCloud::engineState engine;
         // Walls
         std::vector<std::string> wallNames;
@@ -104,17 +124,8 @@ public:
     //- checkpoints/demState_<timeName>.h5 under dir
     static fileName fileFor(const fileName& dir, const word& timeName);
 
-    //- Gather every processor's particles (restart fields) and contact
-    //- histories on the master: all and s there (collective)
-    static void gatherState
-    (
-        const dem::particleStore& p,
-        dem::demCloud::engineState& s,
-        dem::particleStore& all
-    );
-
     //- Write the cloud (calls cloud.prepareCheckpoint()) atomically; in
-    //- parallel the master writes every processor's particles (collective)
+    //- parallel collectively, every processor its rows
     static void write
     (
         const fileName& file,
@@ -126,7 +137,8 @@ public:
         const word& timeName = word::null
     );
 
-    //- Read and verify; FatalError if truncated or corrupt. The restart
+    //- Read and verify every row on this process (independent of the
+    //- other processors); FatalError if truncated or corrupt. The restart
     //- fields read are the built-in ones and those layout declares
     //- besides (a field missing in the file keeps its default, with a
     //- warning)
@@ -136,8 +148,21 @@ public:
         const dem::particleStore* layout = nullptr
     );
 
-    //- True if the file reads and verifies; why: the message if not
+    //- As read, but in parallel collectively: each processor reads a
+    //- block of the particle and contact-history rows (distributed);
+    //- serial: read
+    static data readShare
+    (
+        const fileName& file,
+        const dem::particleStore* layout = nullptr
+    );
+
+    //- True if the file verifies (verifyFile); why: the message if not
     static bool valid(const fileName& file, std::string& why);
+
+    //- Format checks, every dataset of the layout present and every
+    //- checksum verified, one dataset in memory at a time; FatalError
+    static void verifyFile(const fileName& file);
 
     //- Checkpoints in dir by time (from the root attribute), ascending
     static std::vector<std::pair<scalar, fileName>> list(const fileName& dir);
@@ -169,11 +194,27 @@ public:
     //  (names in order, densities), naming the mismatch
     static void checkPhases(const data& d, const dem::materialTable& m);
 
-    //- Add the particles in the saved order with their ids (restart)
+    //- Add rows of particles (every restart field, ids kept) to the
+    //- cloud: in serial in row order; in parallel each on the processor
+    //- that owns it, in row order, those outside every subdomain on the
+    //- master (collective). replicated: every processor holds the same
+    //- rows (the master's are taken), else each its own. Mass and inertia
+    //- from the case's densities
+    static void load
+    (
+        const dem::particleStore& rows,
+        dem::demCloud& cloud,
+        const bool replicated
+    );
+
+    //- Add the particles with their ids (restart; load()): in serial in
+    //- the saved order
     static void addParticles(const data& d, dem::demCloud& cloud);
 
     //- Restore engine, walls, function states and ledger (after
-    //  addParticles and after the functions were added)
+    //  addParticles and after the functions were added); the contact
+    //  histories of a distributed read go to the owners of their
+    //  particles (collective)
     static void restore
     (
         const data& d,
@@ -190,7 +231,8 @@ public:
     );
 
     //- Add the particles of a checkpoint of another case: phases by name,
-    //  new ids, forces and histories not taken. Dictionary: file, optional
+    //  new ids in file order, forces and histories not taken; read with
+    //  readShare and added with load(). Dictionary: file, optional
     //  phases (names to take), offset (translation [m]). Returns the
     //  number added
     static label addPacking(const dictionary& dict, dem::demCloud& cloud);
@@ -201,6 +243,15 @@ public:
     //  otherwise the one of the start time; sets the run time to the
     //  checkpoint's. Returns the file, or empty (no checkpoint)
     static fileName selectStart(Time& runTime);
+
+private:
+
+    static data readPart
+    (
+        const fileName& file,
+        const dem::particleStore* layout,
+        const bool collective
+    );
 };
 
 } // End namespace Foam

@@ -305,7 +305,7 @@ Foam::demCaseFunctions::demCaseFunctions
     {
         // Exact restart: particles first (the ledger books them), then the
         // functions, then the engine, function and ledger states
-        const demCheckpoint::data d = demCheckpoint::read(restartCheckpoint, &cloud_.particles());
+        const demCheckpoint::data d = demCheckpoint::readShare(restartCheckpoint, &cloud_.particles());
         if
         (
             d.demPropertiesHash
@@ -326,7 +326,7 @@ Foam::demCaseFunctions::demCaseFunctions
         );
         demCheckpoint::restore(d, cloud_, ledger_.get());
         guardMesh();
-        Info<< "Restarted " << d.size() << " particles from checkpoint "
+        Info<< "Restarted " << d.nTotal << " particles from checkpoint "
             << restartCheckpoint << " (DEM step " << d.engine.step
             << ", t = " << d.engine.time << " s)" << nl << endl;
         return;

@@ -126,16 +126,19 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
     s.nBuilds = nBuilds();
     s.displacementBound = displacementBound_;
     // A pair with a ghost is listed on both processors, oriented from the
-    // smaller id: the processor owning that particle saves it
+    // smaller id: the processor owning that particle saves it. Every pair
+    // is saved from its smaller id (the spring as seen from it), so the
+    // saved state does not depend on the processor count
     const label* pr = search_.pairs();
     const label nOwned = particles_.nOwned();
     for (label k = 0; k < label(pairXi_.size()); ++k)
     {
         if (magSqr(pairXi_[k]) > 0 && pr[2*k] < nOwned)
         {
-            s.pairIds.push_back(savedId_[2*k]);
-            s.pairIds.push_back(savedId_[2*k + 1]);
-            s.pairXi.push_back(pairXi_[k]);
+            const bool flip = savedId_[2*k] > savedId_[2*k + 1];
+            s.pairIds.push_back(savedId_[2*k + flip]);
+            s.pairIds.push_back(savedId_[2*k + !flip]);
+            s.pairXi.push_back(flip ? -pairXi_[k] : pairXi_[k]);
         }
     }
     // Wall histories: the carry (after a rebuild) and the indexed ones,

@@ -10,7 +10,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fromFile.H"
-#include <hdf5.h>
+#include "checkpointFile.H"
+#include <memory>
 #include <cstring>
 #include <cstdint>
 #include <vector>
@@ -218,22 +219,6 @@ Foam::scalarList Foam::psdModels::fromFile::readDiameters
 }
 
 
-namespace
-{
-
-//- Closes an HDF5 identifier
-struct h5Id
-{
-    hid_t id;
-    explicit h5Id(hid_t i) : id(i) {}
-    ~h5Id() { if (id >= 0) H5Idec_ref(id); }
-    h5Id(const h5Id&) = delete;
-    void operator=(const h5Id&) = delete;
-};
-
-} // End anonymous namespace
-
-
 Foam::scalarList Foam::psdModels::fromFile::readHdf5Diameters
 (
     const dictionary& dict
@@ -261,88 +246,44 @@ Foam::scalarList Foam::psdModels::fromFile::readHdf5Diameters
             << "HDF5 file " << file << " (entry 'file' of " << dict.name()
             << "): " << what.c_str() << nl << exit(FatalIOError);
     };
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     if (!isFile(file)) fail("not found");
     if (H5Fis_hdf5(file.c_str()) <= 0) fail("not an HDF5 file, or truncated");
-    h5Id f(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
-    if (f.id < 0) fail("cannot be opened (corrupt or truncated)");
-
-    auto readDoubles = [&](const std::string& path, const hid_t type)
+    const bool checkpoint = checkpointFile::isCheckpoint(file);
+    if (byPhase && !checkpoint)
     {
-        if (H5Lexists(f.id, path.substr(0, path.rfind('/')).c_str(), H5P_DEFAULT) <= 0
-         && path.rfind('/') > 0)
-        {
-            fail("no dataset " + path);
-        }
-        if (H5Lexists(f.id, path.c_str(), H5P_DEFAULT) <= 0) fail("no dataset " + path);
-        h5Id ds(H5Dopen2(f.id, path.c_str(), H5P_DEFAULT));
-        h5Id sp(H5Dget_space(ds.id));
-        if (ds.id < 0 || sp.id < 0 || H5Sget_simple_extent_ndims(sp.id) != 1)
-        {
-            fail("dataset " + path + " is not a one-dimensional array");
-        }
-        hsize_t n = 0;
-        H5Sget_simple_extent_dims(sp.id, &n, nullptr);
-        std::vector<double> v(n);
-        if (n && H5Dread(ds.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-        {
-            fail("dataset " + path + " cannot be read (corrupt)");
-        }
-        return v;
-    };
+        fail("'phase' selects from a dpmFoam DEM checkpoint, which this is not");
+    }
 
-    const std::vector<double> all = readDoubles(dsName, H5T_NATIVE_DOUBLE);
+    // A checkpoint through its reader (format checks, every dataset
+    // verified); another HDF5 file's dataset verified if it has a checksum
+    std::unique_ptr<checkpointFile> cp;
+    std::unique_ptr<h5Io::file> other;
+    if (checkpoint)
+    {
+        cp.reset(new checkpointFile(file));
+    }
+    else
+    {
+        other.reset(new h5Io::file(h5Io::file::open(file)));
+        other->requireChecksums(false);
+    }
+    const h5Io::file& h = checkpoint ? cp->h5() : *other;
+    if (!h.exists(dsName)) fail("no dataset " + dsName);
+    const std::vector<double> all = h.readDoubles(dsName, 1);
     std::vector<double> d;
     if (byPhase)
     {
-        // Phase names: /phases/name (fixed-length strings)
-        if (H5Lexists(f.id, "/phases", H5P_DEFAULT) <= 0
-         || H5Lexists(f.id, "/phases/name", H5P_DEFAULT) <= 0)
-        {
-            fail("no /phases/name to select phase " + phaseName);
-        }
-        h5Id ds(H5Dopen2(f.id, "/phases/name", H5P_DEFAULT));
-        h5Id type(H5Dget_type(ds.id));
-        h5Id sp(H5Dget_space(ds.id));
-        const size_t len = H5Tget_size(type.id);
-        hsize_t nPh = 0;
-        H5Sget_simple_extent_dims(sp.id, &nPh, nullptr);
-        std::vector<char> buf(len*nPh + 1, 0);
-        h5Id mem(H5Tcopy(H5T_C_S1));
-        H5Tset_size(mem.id, len);
-        H5Tset_strpad(mem.id, H5T_STR_NULLPAD);
-        if (H5Dread(ds.id, mem.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
-        {
-            fail("/phases/name cannot be read (corrupt)");
-        }
-        label phase = -1;
-        std::string names;
-        for (hsize_t k = 0; k < nPh; ++k)
-        {
-            const std::string nm(buf.data() + k*len, strnlen(buf.data() + k*len, len));
-            names += " " + nm;
-            if (nm == phaseName) phase = label(k);
-        }
+        const label phase = cp->phaseIndex(phaseName);
         if (phase < 0)
         {
+            std::string names;
+            for (const std::string& nm : cp->phaseNames()) names += " " + nm;
             fail("no phase '" + phaseName + "' (entry 'phase'); the file's phases:" + names);
         }
-        std::vector<std::int64_t> ph;
-        {
-            const std::string path =
-                dsName.substr(0, dsName.rfind('/')) + "/phase";
-            if (H5Lexists(f.id, path.c_str(), H5P_DEFAULT) <= 0) fail("no dataset " + path);
-            h5Id pds(H5Dopen2(f.id, path.c_str(), H5P_DEFAULT));
-            h5Id psp(H5Dget_space(pds.id));
-            hsize_t n = 0;
-            H5Sget_simple_extent_dims(psp.id, &n, nullptr);
-            if (n != all.size()) fail(path + " and " + dsName + " differ in length");
-            ph.resize(n);
-            if (n && H5Dread(pds.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, ph.data()) < 0)
-            {
-                fail("dataset " + path + " cannot be read (corrupt)");
-            }
-        }
+        const std::string path = dsName.substr(0, dsName.rfind('/')) + "/phase";
+        if (!h.exists(path)) fail("no dataset " + path);
+        const std::vector<std::int64_t> ph = h.readInts(path, 1);
+        if (ph.size() != all.size()) fail(path + " and " + dsName + " differ in length");
         for (size_t i = 0; i < all.size(); ++i)
         {
             if (ph[i] == phase) d.push_back(all[i]);

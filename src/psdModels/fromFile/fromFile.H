@@ -37,11 +37,15 @@ Description
     with # and empty lines are ignored. With \c header true the first
     remaining line holds the column names.
 
-    HDF5 files (.h5, .hdf5), e.g. a DEM checkpoint (doc/fileFormats.md):
-    the float64 one-dimensional dataset \c dataset (default /particles/d);
+    HDF5 files (.h5, .hdf5): the float64 one-dimensional dataset
+    \c dataset (default /particles/d). A DEM checkpoint
+    (doc/fileFormats.md) is read through the checkpoint reader
+    (checkpointFile, src/fileFormats: format checks, checksums verified);
     with \c phase, only the entries whose <group>/phase index names that
-    phase in /phases/name. \c column, \c header, \c separator given for
-    an HDF5 file, or \c dataset, \c phase for a CSV file, are errors.
+    phase in /phases/name (checkpoints only). Another HDF5 file's dataset
+    is verified if it has a checksum attribute. \c column, \c header,
+    \c separator given for an HDF5 file, or \c dataset, \c phase for a
+    CSV file, are errors.
 
 Usage
     \table
@@ -116,7 +120,7 @@ class fromFile
         //- Read the column of the CSV file
         static scalarList readDiameters(const dictionary& dict);
 
-        //- Read the diameters of an HDF5 file (a DEM checkpoint)
+        //- Read the diameters of an HDF5 file (e.g. a DEM checkpoint)
         static scalarList readHdf5Diameters(const dictionary& dict);
 
         //- Weighted sum of (d - c)^k over the list

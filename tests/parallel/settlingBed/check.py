@@ -14,7 +14,13 @@ across processor counts.
   where the cut by cells leaves 40 % more than the mean on one processor;
 - the last VTK write of the 2-processor run is one .pvtp whose pieces
   hold every particle once;
-- the mass ledger: inserted = in domain (no outlet), on every run.
+- the mass ledger: inserted = in domain (no outlet), on every run;
+- the pour's checkpoint restarted and written again with no step between
+  (checkpointBench) on 1, 2 and 4 processors: the three files hold the
+  same particles (by id, every field bitwise equal to the pour's) and
+  contact histories, and every dataset has the same checksum attribute
+  on 1, 2 and 4 processors; tools/python/demCheckpoint.py verifies every
+  file written in parallel.
 
 usage: check.py workDir          exit status 1 on failure
 """
@@ -25,6 +31,10 @@ import sys
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "..", "..", "..", "tools", "python"))
+import demCheckpoint  # noqa: E402
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
@@ -58,6 +68,75 @@ def final_state(case):
             "nRemoved": led["nRemoved"][...],
             "step": int(h.attrs["step"]),
         }
+
+
+def checksums(f):
+    """Every dataset's checksum attribute, by path."""
+    out = {}
+
+    def visit(name, obj):
+        if isinstance(obj, h5py.Dataset):
+            out[name] = int(obj.attrs["checksum"])
+    with h5py.File(f, "r") as h:
+        h.visititems(visit)
+    return out
+
+
+def rows_by_key(f):
+    """Particles (every restart field) by id and contact histories by
+    key, as sorted arrays."""
+    with h5py.File(f, "r") as h:
+        p = h["particles"]
+        order = np.argsort(p["id"][...])
+        parts = {k: p[k][...][order] for k in p}
+        pair = h["contacts/pair"]
+        pid = pair["id"][...]
+        po = np.lexsort((pid[:, 1], pid[:, 0]))
+        wall = h["contacts/wall"]
+        wid = wall["id"][...]
+        wo = np.lexsort((wall["feature"][...], wall["wall"][...], wid))
+        return (parts, {"id": pid[po], "xi": pair["xi"][...][po]},
+                {k: wall[k][...][wo] for k in wall})
+
+
+def check_same_state(work):
+    """The pour's checkpoint rewritten on 1, 2 and 4 processors."""
+    orig = os.path.join(work, "pour", "checkpoints", "demState_0.04.h5")
+    ref_rows = rows_by_key(orig)
+    sums = {}
+    for n in (1, 2, 4):
+        f = os.path.join(work, "same%d" % n, "checkpoints", "demState_0.04.h5")
+        demCheckpoint.load(f)      # raises unless every checksum verifies
+        rows = rows_by_key(f)
+        for group, a, b in zip(("particles", "pair", "wall"), ref_rows, rows):
+            if sorted(a) != sorted(b):
+                fail("same%d: %s fields %s, the pour's %s"
+                     % (n, group, sorted(b), sorted(a)))
+            for k in a:
+                if a[k].shape != b[k].shape or \
+                   a[k].tobytes() != b[k].tobytes():
+                    fail("same%d: %s/%s differs from the pour's checkpoint"
+                         % (n, group, k))
+        sums[n] = checksums(f)
+        with h5py.File(f, "r") as h:
+            print("check.py: same%d: %d particles, %d pair and %d wall "
+                  "histories, bitwise the pour's (by id)"
+                  % (n, h.attrs["nParticles"], len(h["contacts/pair/xi"]),
+                     len(h["contacts/wall/xi"])))
+    if len(ref_rows[1]["xi"]) == 0 or len(ref_rows[2]["xi"]) == 0:
+        fail("the pour's checkpoint has no pair or no wall histories")
+    for n in (2, 4):
+        diff = [k for k in sums[1] if sums[n].get(k) != sums[1][k]]
+        if diff or sorted(sums[n]) != sorted(sums[1]):
+            fail("same%d: checksum attributes differ from the serial "
+                 "write's: %s" % (n, diff or "other datasets"))
+    print("check.py: same state written on 1, 2 and 4 processors: the same "
+          "%d checksum attributes" % len(sums[1]))
+    for name in ("np2", "np3", "np4", "np2to1"):
+        for f in glob.glob(os.path.join(work, name, "checkpoints", "*.h5")):
+            demCheckpoint.load(f)
+    print("check.py: demCheckpoint.py verifies every checkpoint written "
+          "in parallel")
 
 
 def migrated(log):
@@ -163,6 +242,7 @@ def main():
         fail("%s: %d particles, expected %d" % (last, len(ids), len(ref["id"])))
     print("check.py: np2 %s (one piece per processor) read by "
           "vtkXMLPPolyDataReader: every particle once" % last)
+    check_same_state(work)
     print("check.py: passed")
 
 

@@ -1,8 +1,10 @@
 // Checkpoint and restart in HDF5: bitwise restart, corruption detection
 // and fallback, round trip of every field, phase checks, initial packing,
-// fromFile diameters, write cost.
+// fromFile diameters, write cost; the order-independent (keyed) checksums
+// of the row datasets, reading format version 1.
 #include "demCheckpoint.H"
 #include "h5Io.H"
+#include "checkpointFile.H"
 #include "insertionManager.H"
 #include "psdModel.H"
 #include "IStringStream.H"
@@ -17,6 +19,7 @@
 #include <set>
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -733,3 +736,182 @@ TEST(checkpoint, writeCost1e5Particles)
         << 1e3*tRead << " ms, " << fileSize(dir/"big.h5")/1e6 << " MB" << std::endl;
 }
 
+
+
+TEST(checkpoint, keyedChecksumIndependentOfRowOrder)
+{
+    // Rows of 3 words keyed by ids: any permutation of the rows (with
+    // their keys) has the same checksum; a value moved to another row, a
+    // changed key or a changed bit has another
+    const std::vector<std::int64_t> ids{7, 2, 11, 5};
+    const std::vector<double> x{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+    const std::vector<std::uint64_t> k(h5Io::rowKeys(4, {{ids.data(), 1}}));
+    EXPECT_EQ(k[0], 7u);
+    const std::uint64_t c = h5Io::checksumRows(x.data(), 4, 3, k.data());
+    const std::vector<size_t> perm{2, 0, 3, 1};
+    std::vector<double> xp;
+    std::vector<std::uint64_t> kp;
+    for (const size_t r : perm)
+    {
+        xp.insert(xp.end(), x.begin() + 3*r, x.begin() + 3*r + 3);
+        kp.push_back(k[r]);
+    }
+    EXPECT_EQ(h5Io::checksumRows(xp.data(), 4, 3, kp.data()), c);
+    // Summed over slices (processors) in any order
+    EXPECT_EQ
+    (
+        h5Io::checksumRows(xp.data() + 6, 2, 3, kp.data() + 2)
+      + h5Io::checksumRows(xp.data(), 2, 3, kp.data()),
+        c
+    );
+    std::vector<double> swapped(x);
+    std::swap(swapped[0], swapped[3]);
+    EXPECT_NE(h5Io::checksumRows(swapped.data(), 4, 3, k.data()), c);
+    std::vector<std::uint64_t> k2(k);
+    k2[1] += 1;
+    EXPECT_NE(h5Io::checksumRows(x.data(), 4, 3, k2.data()), c);
+    // With dense keys 0..N-1 in order it is the positional checksum
+    const std::vector<std::uint64_t> dense{0, 1, 2, 3};
+    EXPECT_EQ(h5Io::checksumRows(x.data(), 4, 3, dense.data()), h5Io::checksum(x.data(), 8*x.size()));
+    // Pair keys fold the two ids: (a, b) and (b, a) differ
+    const std::vector<std::int64_t> ab{3, 9}, ba{9, 3};
+    EXPECT_NE(h5Io::rowKeys(1, {{ab.data(), 2}})[0], h5Io::rowKeys(1, {{ba.data(), 2}})[0]);
+    EXPECT_EQ(h5Io::rowKeys(1, {{ab.data(), 2}})[0], h5Io::mix(3) ^ 9u);
+}
+
+
+TEST(checkpoint, rowDatasetsKeyedAndPairsFromTheSmallerId)
+{
+    const fileName dir = tempDir();
+    run A = makeRun(caseDict());
+    for (label s = 0; s < 1500; ++s) A.cloud->step();
+    const fileName file = dir/"demState_keys.h5";
+    demCheckpoint::write(file, *A.cloud, A.ledger.get(), dictFrom(caseDict()));
+    const h5Io::file h = h5Io::file::open(file);
+    EXPECT_EQ(h.attrInt("/", "formatVersion"), 2);
+    for (const char* ds : {"/particles/x", "/particles/id", "/particles/phase", "/contacts/pair/xi"})
+    {
+        EXPECT_EQ(h.attrString(ds, "checksumKey"), "id") << ds;
+    }
+    EXPECT_EQ(h.attrString("/contacts/wall/xi", "checksumKey"), "id wall feature");
+    EXPECT_FALSE(h.hasAttr("/ledger/nInserted", "checksumKey"));
+    // The keyed checksum of /particles/x from the ids, as the reader does
+    const std::vector<double> x = h.readDoubles("/particles/x", 3);
+    const std::vector<std::int64_t> ids = h.readInts("/particles/id", 1);
+    const std::vector<std::uint64_t> k(ids.begin(), ids.end());
+    EXPECT_EQ
+    (
+        std::uint64_t(h.attrInt("/particles/x", "checksum")),
+        h5Io::checksumRows(x.data(), ids.size(), 3, k.data())
+    );
+    // Every pair saved from its smaller id
+    const std::vector<std::int64_t> pairs = h.readInts("/contacts/pair/id", 2);
+    ASSERT_GT(pairs.size(), 0u);
+    for (size_t r = 0; r < pairs.size()/2; ++r) EXPECT_LT(pairs[2*r], pairs[2*r + 1]);
+    // One dataset in memory at a time: the file verifies
+    std::string why;
+    EXPECT_TRUE(demCheckpoint::valid(file, why)) << why;
+}
+
+
+TEST(checkpoint, readsFormatVersion1)
+{
+    // A file of version 1 (every checksum positional, no checksumKey):
+    // rewrite the row datasets' checksums the old way
+    const fileName dir = tempDir();
+    run A = makeRun(caseDict());
+    for (label s = 0; s < 300; ++s) A.cloud->step();
+    const fileName file = dir/"demState_v1.h5";
+    demCheckpoint::write(file, *A.cloud, A.ledger.get(), dictFrom(caseDict()));
+    const demCheckpoint::data d2 = demCheckpoint::read(file);
+    {
+        hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        for
+        (
+            const char* ds
+          : {
+                "/particles/id", "/particles/x", "/particles/U", "/particles/omega",
+                "/particles/f", "/particles/t", "/particles/d", "/particles/phase",
+                "/contacts/pair/id", "/contacts/pair/xi", "/contacts/wall/id",
+                "/contacts/wall/wall", "/contacts/wall/feature", "/contacts/wall/xi"
+            }
+        )
+        {
+            hid_t id = H5Dopen2(f, ds, H5P_DEFAULT);
+            hid_t sp = H5Dget_space(id);
+            const hssize_t n = H5Sget_simple_extent_npoints(sp);
+            // The words as stored: float64 or int64
+            std::vector<std::int64_t> w(n);
+            hid_t type = H5Dget_type(id);
+            const bool isFloat = H5Tget_class(type) == H5T_FLOAT;
+            H5Tclose(type);
+            H5Dread
+            (
+                id, isFloat ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64,
+                H5S_ALL, H5S_ALL, H5P_DEFAULT, w.data()
+            );
+            const std::int64_t c = std::int64_t(h5Io::checksum(w.data(), 8*n));
+            H5Adelete(id, "checksumKey");
+            hid_t a = H5Aopen(id, "checksum", H5P_DEFAULT);
+            H5Awrite(a, H5T_NATIVE_INT64, &c);
+            H5Aclose(a);
+            H5Sclose(sp);
+            H5Dclose(id);
+        }
+        const std::int64_t v1 = 1;
+        hid_t a = H5Aopen(f, "formatVersion", H5P_DEFAULT);
+        H5Awrite(a, H5T_NATIVE_INT64, &v1);
+        H5Aclose(a);
+        H5Fclose(f);
+    }
+    const demCheckpoint::data d1 = demCheckpoint::read(file);
+    ASSERT_EQ(d1.size(), d2.size());
+    for (label i = 0; i < d1.size(); ++i)
+    {
+        EXPECT_EQ(d1.particles.id()[i], d2.particles.id()[i]);
+        EXPECT_TRUE(same(d1.particles.x()[i], d2.particles.x()[i]));
+    }
+    EXPECT_EQ(d1.engine.pairIds, d2.engine.pairIds);
+    std::string why;
+    EXPECT_TRUE(demCheckpoint::valid(file, why)) << why;
+    // ... and a changed value fails the positional checksum
+    {
+        hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+        hid_t id = H5Dopen2(f, "/particles/d", H5P_DEFAULT);
+        std::vector<double> v(d1.size());
+        H5Dread(id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+        v[0] *= 1.5;
+        H5Dwrite(id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+        H5Dclose(id);
+        H5Fclose(f);
+    }
+    EXPECT_FALSE(demCheckpoint::valid(file, why));
+    EXPECT_NE(why.find("/particles/d"), std::string::npos) << why;
+}
+
+
+TEST(checkpoint, fromFileReadsAnotherHdf5File)
+{
+    // Not a checkpoint: the dataset read without a checksum; 'phase'
+    // needs a checkpoint
+    const fileName file = tempDir()/"other.h5";
+    {
+        hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        const hsize_t n = 3;
+        hid_t sp = H5Screate_simple(1, &n, nullptr);
+        hid_t ds = H5Dcreate2(f, "/dia", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        const double d[3] = {1e-3, 2e-3, 1.5e-3};
+        H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d);
+        H5Dclose(ds);
+        H5Sclose(sp);
+        H5Fclose(f);
+    }
+    auto psd = psdModel::New(dictFrom("type fromFile; file \"" + file + "\"; dataset \"/dia\";"));
+    EXPECT_EQ(psd->minDiameter(), 1e-3);
+    EXPECT_EQ(psd->maxDiameter(), 2e-3);
+    const std::string msg = errorOf
+    (
+        [&]{ psdModel::New(dictFrom("type fromFile; file \"" + file + "\"; dataset \"/dia\"; phase a;")); }
+    );
+    EXPECT_NE(msg.find("checkpoint"), std::string::npos) << msg;
+}
