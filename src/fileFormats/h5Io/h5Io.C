@@ -292,6 +292,11 @@ void writeWhole
 )
 {
     using namespace Foam::h5Io;
+    // An empty dataset: nothing to write (the same on every processor)
+    {
+        handle fs(H5Dget_space(ds));
+        if (H5Sget_simple_extent_npoints(fs.id()) == 0) return;
+    }
     const handle xfer(transfer(collective));
     if (!collective || mpiRank() == 0)
     {
@@ -415,12 +420,13 @@ void Foam::h5Io::file::writeRowsT
             ok = false;
         }
     }
-    else if (ok)
+    else if (ok && total)
     {
         handle fs(H5Dget_space(ds.id()));
         hsize_t start[2] = {hsize_t(offset), 0};
         hsize_t count[2] = {hsize_t(n), hsize_t(nCols)};
-        handle ms(H5Screate_simple(rank, count, nullptr));
+        hsize_t one[2] = {1, hsize_t(nCols)};
+        handle ms(H5Screate_simple(rank, n ? count : one, nullptr));
         if (n)
         {
             H5Sselect_hyperslab(fs.id(), H5S_SELECT_SET, start, nullptr, count, nullptr);
@@ -812,10 +818,15 @@ void Foam::h5Io::file::readRaw
     {
         corrupt(name_, path, "has " + std::to_string(dims[0]) + " rows, fewer than expected");
     }
+    // An empty dataset has no storage (every processor sees it empty)
+    if (dims[0] == 0) return;
     handle fs(H5Dget_space(ds.id()));
     hsize_t s[2] = {hsize_t(start), 0};
     hsize_t c[2] = {hsize_t(count), dims[1]};
-    handle ms(H5Screate_simple(rank, c, nullptr));
+    // No rows here: a one-row memory space with nothing selected (a
+    // collective transfer needs every processor's call)
+    hsize_t one[2] = {1, dims[1]};
+    handle ms(H5Screate_simple(rank, count ? c : one, nullptr));
     if (count)
     {
         H5Sselect_hyperslab(fs.id(), H5S_SELECT_SET, s, nullptr, c, nullptr);
