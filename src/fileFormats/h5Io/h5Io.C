@@ -393,9 +393,21 @@ void Foam::h5Io::file::writeRowsT
     unsigned long long nMine = n, offset = 0, total = n;
     if (rowsOfAll)
     {
-        MPI_Exscan(&nMine, &offset, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-        if (mpiRank() == 0) offset = 0;
-        MPI_Allreduce(&nMine, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+        int size = 1;
+        MPI_Comm_size(MPI_COMM_WORLD, &size);
+        std::vector<unsigned long long> counts(size);
+        MPI_Allgather
+        (
+            &nMine, 1, MPI_UNSIGNED_LONG_LONG,
+            counts.data(), 1, MPI_UNSIGNED_LONG_LONG, MPI_COMM_WORLD
+        );
+        const int me = mpiRank();
+        total = 0;
+        for (int r = 0; r < size; ++r)
+        {
+            if (r < me) offset += counts[r];
+            total += counts[r];
+        }
     }
     hsize_t dims[2] = {hsize_t(total), hsize_t(nCols)};
     const int rank = nCols > 1 ? 2 : 1;
@@ -447,19 +459,11 @@ void Foam::h5Io::file::writeRowsT
       ? checksum(data, sizeof(T)*n*nCols)
       : checksumRows(data, n, nCols, keys.data());
     if (rowsOfAll) c = sumAll(c);
-    // An attribute holds the same value on every processor: no broadcast
-    handle a(H5Screate(H5S_SCALAR));
-    {
-        handle o(H5Oopen(id(), path.c_str(), H5P_DEFAULT));
-        const std::int64_t v = std::int64_t(c);
-        handle at(H5Acreate2(o.id(), "checksum", H5T_NATIVE_INT64, a.id(), H5P_DEFAULT, H5P_DEFAULT));
-        if (!at.valid() || H5Awrite(at.id(), H5T_NATIVE_INT64, &v) < 0)
-        {
-            fail("cannot write the checksum of " + path);
-        }
-    }
-    if (!keyNames.empty()) attribute(path, "checksumKey", keyNames);
-    if (!units.empty()) attribute(path, "units", units);
+    // These attributes have the same value on every processor (the
+    // checksum of broadcast or reduced data, constants): no broadcast
+    ownAttribute(path, "checksum", std::int64_t(c));
+    if (!keyNames.empty()) ownAttribute(path, "checksumKey", keyNames);
+    if (!units.empty()) ownAttribute(path, "units", units);
 }
 
 
@@ -554,7 +558,7 @@ void Foam::h5Io::file::writeString(const std::string& path, const std::string& s
     }
     if (!ok) fail("cannot write " + path);
     ds.close();
-    attribute(path, "checksum", std::int64_t(checksum(s.data(), s.size())));
+    ownAttribute(path, "checksum", std::int64_t(checksum(s.data(), s.size())));
 }
 
 
@@ -611,7 +615,7 @@ void Foam::h5Io::file::writeStrings
     }
     if (!ok) fail("cannot write " + path);
     ds.close();
-    attribute(path, "checksum", std::int64_t(checksum(buf.data(), len*s.size())));
+    ownAttribute(path, "checksum", std::int64_t(checksum(buf.data(), len*s.size())));
 }
 
 
@@ -718,6 +722,33 @@ void Foam::h5Io::file::attribute
     hsize_t dims[1] = {hsize_t(m.size())};
     handle space(H5Screate_simple(1, dims, nullptr));
     writeAttr(id(), obj, name, H5T_NATIVE_DOUBLE, space.id(), m.data(), name_);
+}
+
+
+void Foam::h5Io::file::ownAttribute
+(
+    const std::string& obj,
+    const std::string& name,
+    const std::int64_t v
+)
+{
+    handle space(H5Screate(H5S_SCALAR));
+    writeAttr(id(), obj, name, H5T_NATIVE_INT64, space.id(), &v, name_);
+}
+
+
+void Foam::h5Io::file::ownAttribute
+(
+    const std::string& obj,
+    const std::string& name,
+    const std::string& v
+)
+{
+    std::string buf(v);
+    handle space(H5Screate(H5S_SCALAR));
+    handle type(stringType(buf.size()));
+    if (buf.empty()) buf.push_back('\0');
+    writeAttr(id(), obj, name, type.id(), space.id(), buf.data(), name_);
 }
 
 

@@ -147,6 +147,10 @@ class file
         const bool reduce
     ) const;
 
+    //- An attribute of a value every processor holds (no broadcast)
+    void ownAttribute(const std::string& obj, const std::string& name, const std::int64_t v);
+    void ownAttribute(const std::string& obj, const std::string& name, const std::string& v);
+
     template<class T>
     void writeRowsT
     (
