@@ -110,7 +110,7 @@ void readField
     }
     else
     {
-        const std::vector<i64> v = c.particleInts(f.name());
+        const std::vector<i64> v = c.particleInts(f.name(), nc);
         if (f.info().kind == fieldKind::idKind)
         {
             std::copy(v.begin(), v.end(), static_cast<i64*>(f.raw()));

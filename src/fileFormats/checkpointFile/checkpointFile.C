@@ -68,12 +68,13 @@ std::vector<double> Foam::checkpointFile::particleDoubles
 
 std::vector<std::int64_t> Foam::checkpointFile::particleInts
 (
-    const std::string& field
+    const std::string& field,
+    const size_t nCols
 ) const
 {
     const std::string path = "/particles/" + field;
     if (h_.rows(path) != nParticles_) bad("particle datasets of different lengths (corrupt)");
-    return h_.readIntRows(path, 1, share_.first, share_.second);
+    return h_.readIntRows(path, nCols, share_.first, share_.second);
 }
 
 

@@ -66,7 +66,7 @@ public:
 
     //- This processor's rows of /particles/<field> (nCols columns)
     std::vector<double> particleDoubles(const std::string& field, const size_t nCols) const;
-    std::vector<std::int64_t> particleInts(const std::string& field) const;
+    std::vector<std::int64_t> particleInts(const std::string& field, const size_t nCols = 1) const;
 
     //- Phase table
     std::vector<std::string> phaseNames() const;
