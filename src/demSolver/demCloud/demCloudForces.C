@@ -127,7 +127,9 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
     s.nBuilds = nBuilds();
     s.displacementBound = displacementBound_;
     // A pair with a ghost is listed on both processors, oriented from the
-    // smaller id: the processor owning that particle saves it
+    // smaller id: the processor owning that particle saves it. Every pair
+    // is saved from its smaller id (the spring as seen from it), so the
+    // saved state does not depend on the processor count
     const label* pr = search_.pairs();
     const label nOwned = particles_.nOwned();
     for (label k = 0; k < label(pairHist_.size()); ++k)
@@ -135,9 +137,10 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
         const contactHistory& h = pairHist_[k];
         if (h.active() && pr[2*k] < nOwned)
         {
-            s.pairIds.push_back(savedId_[2*k]);
-            s.pairIds.push_back(savedId_[2*k + 1]);
-            s.pairXi.push_back(h.xi);
+            const bool flip = savedId_[2*k] > savedId_[2*k + 1];
+            s.pairIds.push_back(savedId_[2*k + flip]);
+            s.pairIds.push_back(savedId_[2*k + !flip]);
+            s.pairXi.push_back(flip ? -h.xi : h.xi);
             s.pairState.push_back(h.state);
             s.pairDv.push_back(h.dv);
         }
