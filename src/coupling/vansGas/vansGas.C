@@ -8,6 +8,7 @@
 #include "adjustPhi.H"
 #include "findRefCell.H"
 #include "zeroGradientFvPatchFields.H"
+#include "extrapolatedCalculatedFvPatchFields.H"
 
 namespace
 {
@@ -141,6 +142,48 @@ Foam::vansGas::vansGas(const fvMesh& mesh, const vector& g)
 }
 
 
+// fvc::reconstruct(phi) of OpenFOAM v1912 is inv(T) & tmp(b): the product
+// reuses b's storage for its result, while the field loops declare result
+// and operands __restrict__. As compiled here (GCC 12, -O3) the result
+// vector is built in place: its y and z components are computed from the
+// already overwritten x. Exact where T is diagonal (axis-aligned hexahedra,
+// every blockMesh box), wrong by orders of magnitude in snapped and
+// tetrahedral cells. Here T, its inverse and b are separate fields.
+Foam::tmp<Foam::volVectorField> Foam::vansGas::reconstruct
+(
+    const surfaceScalarField& phi
+)
+{
+    const fvMesh& mesh = phi.mesh();
+    const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
+    const volTensorField T(fvc::surfaceSum(SfHat*mesh.Sf()));
+    const volVectorField b(fvc::surfaceSum(SfHat*phi));
+    const tensorField invT(inv(T.primitiveField()));
+
+    tmp<volVectorField> tresult
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "reconstruct(" + phi.name() + ')', phi.instance(), mesh,
+                IOobject::NO_READ, IOobject::NO_WRITE, false
+            ),
+            mesh,
+            dimensionedVector(phi.dimensions()/dimArea, Zero),
+            extrapolatedCalculatedFvPatchVectorField::typeName
+        )
+    );
+    vectorField& result = tresult.ref().primitiveFieldRef();
+    forAll(result, celli)
+    {
+        result[celli] = invT[celli] & b[celli];
+    }
+    tresult.ref().correctBoundaryConditions();
+    return tresult;
+}
+
+
 Foam::scalar Foam::vansGas::CourantNumber() const
 {
     const scalarField sumPhi(fvc::surfaceSum(mag(phi_))().primitiveField());
@@ -200,7 +243,7 @@ void Foam::vansGas::solve()
                 UEqn
              ==
                 KUstar
-              + fvc::reconstruct(phiForces/rAUf - fvc::snGrad(p)*mesh_.magSf())
+              + reconstruct(phiForces/rAUf - fvc::snGrad(p)*mesh_.magSf())
             );
         }
 
@@ -246,7 +289,7 @@ void Foam::vansGas::solve()
                     phi = phiHbyA - pEqn.flux()/alphaf;
                     p.relax();
                     U = HbyA
-                      + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaf)/rAUf);
+                      + rAU*reconstruct((phiForces - pEqn.flux()/alphaf)/rAUf);
                     U.correctBoundaryConditions();
                 }
             }

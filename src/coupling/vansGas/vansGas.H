@@ -95,6 +95,11 @@ public:
     //- Remember the gas velocity the particles see in this step
     void storeUstar() { Ustar_ = U_; }
 
+    //- The cell vector of a face field, (sum_f n_f S_f)^-1 & sum_f n_f phi_f
+    //  (the formula of fvc::reconstruct, exact for the flux of a uniform
+    //  vector), evaluated without fvc::reconstruct's aliasing (see .C)
+    static tmp<volVectorField> reconstruct(const surfaceScalarField& phi);
+
     //- Largest Courant number of the current flux
     scalar CourantNumber() const;
 
