@@ -159,7 +159,7 @@ void Foam::vansCoupling::interpolateToParticles()
     const volVectorField Uflux
     (
         "Uflux",
-        fvc::reconstruct(fvc::interpolate(gas_.alpha())*gas_.phi())
+        vansGas::reconstruct(fvc::interpolate(gas_.alpha())*gas_.phi())
        /gas_.alpha()
     );
     List<vector> v;
