@@ -6,10 +6,13 @@
 #include "Time.H"
 #include "fvMesh.H"
 #include "OSspecific.H"
+#include "fvcSurfaceIntegrate.H"
 #include <gtest/gtest.h>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <memory>
+#include <sstream>
 #include <string>
 
 using namespace Foam;
@@ -17,8 +20,21 @@ using namespace Foam;
 namespace
 {
 
-//- A column of 1 x 1 x nz cells of 1 mm, inlet at z = 0 (fixed velocity
-//  U0), outlet at the top (p = 0), slip side walls, air
+std::string str(const vector& v)
+{
+    std::ostringstream os;
+    os << std::setprecision(17) << '(' << v.x() << ' ' << v.y() << ' '
+       << v.z() << ')';
+    return os.str();
+}
+
+//- A column of n x n x nz cells of 1 mm x 1 mm x dz mm, inlet at its
+//  bottom (fixed velocity U0 along the column's axis), outlet at its top
+//  (p = 0), slip side walls, air. tilt [rad] rotates the column about the
+//  y axis: with dz != 1 the sum n_f S_f of its cells is then not diagonal.
+//  pIn > 0: driven by the kinematic pressure pIn at the inlet instead
+//  (zero-gradient velocity at both ends, periodic sides, the gas at rest
+//  at t = 0)
 class columnCase
 {
 public:
@@ -27,8 +43,43 @@ public:
     std::unique_ptr<Time> runTime;
     std::unique_ptr<fvMesh> mesh;
 
-    columnCase(const label nz, const scalar U0)
+    columnCase
+    (
+        const label nz,
+        const scalar U0,
+        const label n = 1,
+        const scalar tilt = 0,
+        const scalar dz = 1,
+        const scalar pIn = 0
+    )
     {
+        const vector axis(std::sin(tilt), 0, std::cos(tilt));
+        const vector ex(std::cos(tilt), 0, -std::sin(tilt));
+        const vector ey(0, 1, 0);
+        const vector Uin(U0*axis);
+        const vector top(nz*dz*axis);
+        const bool driven = pIn > 0;
+        // Driven: periodic sides (a plug flow has no wall)
+        const std::string sides
+        (
+            driven
+          ? " front { type cyclic; neighbourPatch back; faces ((0 1 5 4)); }"
+            " back { type cyclic; neighbourPatch front; faces ((2 3 7 6)); }"
+            " right { type cyclic; neighbourPatch left; faces ((1 2 6 5)); }"
+            " left { type cyclic; neighbourPatch right; faces ((3 0 4 7)); }"
+          : " walls { type wall; faces ((0 1 5 4) (1 2 6 5) (2 3 7 6)"
+            " (3 0 4 7)); }"
+        );
+        const std::string sideU
+        (
+            driven ? " \"(front|back|left|right)\" { type cyclic; }"
+          : " walls { type slip; }"
+        );
+        const std::string sideP
+        (
+            driven ? " \"(front|back|left|right)\" { type cyclic; }"
+          : " walls { type fixedFluxPressure; }"
+        );
         char tmpl[] = "/tmp/vansGasTestXXXXXX";
         dir = mkdtemp(tmpl);
         mkDir(dir/"system");
@@ -66,31 +117,34 @@ public:
         std::ofstream(dir/"system/blockMeshDict")
             << h << "dictionary; object blockMeshDict; }\n"
                "convertToMeters 1e-3;\n"
-               "vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0)"
-               " (0 0 " << nz << ") (1 0 " << nz << ") (1 1 " << nz << ")"
-               " (0 1 " << nz << "));\n"
-               "blocks (hex (0 1 2 3 4 5 6 7) (1 1 " << nz << ")"
+               "vertices (" << str(vector::zero) << str(n*ex) << str(n*(ex + ey))
+            << str(n*ey) << str(top) << str(top + n*ex)
+            << str(top + n*(ex + ey)) << str(top + n*ey) << ");\n"
+               "blocks (hex (0 1 2 3 4 5 6 7) (" << n << " " << n << " "
+            << nz << ")"
                " simpleGrading (1 1 1));\n"
                "boundary ( inlet { type patch; faces ((0 3 2 1)); }"
                " outlet { type patch; faces ((4 5 6 7)); }"
-               " walls { type wall; faces ((0 1 5 4) (1 2 6 5) (2 3 7 6)"
-               " (3 0 4 7)); } );\n";
+            << sides << " );\n";
         std::ofstream(dir/"constant/transportProperties")
             << h << "dictionary; object transportProperties; }\n"
                "rho [1 -3 0 0 0 0 0] 1.2; nu [0 2 -1 0 0 0 0] 1.5e-5;\n";
         std::ofstream(dir/"0/U")
             << h << "volVectorField; object U; }\n"
-               "dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 "
-            << U0 << ");\nboundaryField {"
-               " inlet { type fixedValue; value uniform (0 0 " << U0 << "); }"
-               " outlet { type zeroGradient; }"
-               " walls { type slip; } }\n";
+               "dimensions [0 1 -1 0 0 0 0]; internalField uniform "
+            << str(driven ? vector::zero : Uin) << ";\nboundaryField { inlet { "
+            << (driven ? "type zeroGradient;" : "type fixedValue; value uniform "
+                + str(Uin) + ";")
+            << " } outlet { type zeroGradient; }"
+            << sideU << " }\n";
         std::ofstream(dir/"0/p")
             << h << "volScalarField; object p; }\n"
                "dimensions [0 2 -2 0 0 0 0]; internalField uniform 0;\n"
-               "boundaryField { inlet { type fixedFluxPressure; }"
-               " outlet { type fixedValue; value uniform 0; }"
-               " walls { type fixedFluxPressure; } }\n";
+               "boundaryField { inlet { "
+            << (driven ? "type fixedValue; value uniform " + std::to_string(pIn)
+                + ";" : "type fixedFluxPressure;")
+            << " } outlet { type fixedValue; value uniform 0; }"
+            << sideP << " }\n";
         const std::string cmd
         (
             "cd " + dir + " && blockMesh > log.blockMesh 2>&1"
@@ -197,3 +251,70 @@ TEST(vansGas, pressureDropIsTheExchangedForce)
         << r.second << " Pa";
 }
 
+
+
+TEST(vansGas, reconstructIsExactInSkewedCells)
+{
+    // The flux of a uniform vector in cells whose sum n_f S_f has
+    // off-diagonal components (a column of 1 x 1 x 2 mm cells tilted by
+    // 30 degrees): the reconstruction returns the vector to round-off in
+    // every cell (fvc::reconstruct of OpenFOAM v1912 as compiled here gets
+    // the y and z components wrong in such cells)
+    columnCase c(6, 0.01, 2, constant::mathematical::pi/6, 2);
+    const fvMesh& mesh = *c.mesh;
+    const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
+    const volTensorField T(fvc::surfaceSum(SfHat*mesh.Sf()));
+    scalar offDiagonal = 0;
+    forAll(T, celli)
+    {
+        offDiagonal = max(offDiagonal, mag(T[celli].xz())/mag(T[celli]));
+    }
+    EXPECT_GT(offDiagonal, 0.1) << "sum n_f S_f must not be diagonal";
+
+    const dimensionedVector V("V", dimVelocity, vector(0.3, -0.7, 1.1));
+    const surfaceScalarField phi("phi", mesh.Sf() & V);
+    const volVectorField r(vansGas::reconstruct(phi));
+    scalar err = 0;
+    forAll(r, celli)
+    {
+        err = max(err, mag(r[celli] - V.value())/mag(V.value()));
+    }
+    EXPECT_LT(err, 1e-12) << "reconstructed flux of a uniform vector";
+}
+
+
+TEST(vansGas, pressureDrivenPlugFlowInSkewedCells)
+{
+    // A column of 1 x 1 x 2 mm cells tilted by 30 degrees (periodic sides)
+    // driven by the kinematic pressure difference dp over its length L:
+    // the gas is a plug that accelerates at dp/L along the axis,
+    // u = n dt dp/L after n steps (uniform u: no convection or viscous
+    // stress; implicit Euler is exact for a constant acceleration). With
+    // fvc::reconstruct in the velocity correction and the predictor (before
+    // vansGas::reconstruct) the solver diverges here within the 20 steps.
+    // Measured with the fix: 1.2e-4 (the pressure-velocity splitting of
+    // the first steps from p = 0).
+    const label nz = 10;
+    const scalar tilt = constant::mathematical::pi/6, h = 2, dp = 0.01;
+    columnCase c(nz, 0, 2, tilt, h, dp);
+    Time& runTime = *c.runTime;
+    vansGas gas(*c.mesh, Zero);
+    const vector axis(std::sin(tilt), 0, std::cos(tilt));
+    const scalar L = 1e-3*nz*h;
+    const label nSteps = 20;
+    for (label step = 0; step < nSteps; ++step)
+    {
+        ++runTime;
+        gas.storeUstar();
+        gas.solve();
+    }
+    const vector exact(nSteps*runTime.deltaTValue()*dp/L*axis);
+    scalar err = 0;
+    forAll(gas.U(), celli)
+    {
+        err = max(err, mag(gas.U()[celli] - exact)/mag(exact));
+    }
+    Info<< "plug flow: u " << gas.U()[0] << ", exact " << exact
+        << ", max relative error " << err << endl;
+    EXPECT_LT(err, 1e-3) << "plug velocity after " << nSteps << " steps";
+}
