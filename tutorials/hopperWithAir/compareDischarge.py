@@ -81,6 +81,9 @@ def main():
         lines.append("ratio with air / granular: %.3f (air slows the "
                      "discharge by %.1f %%)" % (fa[0]/fg[0],
                                                 100*(1 - fa[0]/fg[0])))
+        ax.text(0.98, 0.04, "with air / granular = %.3f" % (fa[0]/fg[0]),
+                transform=ax.transAxes, ha="right", fontsize=12,
+                bbox=dict(fc="white", ec="0.6"))
     ax.set_xlabel("time after the opening [s]")
     ax.set_ylabel("discharged mass [g]")
     ax.set_title("0.68 mm glass beads, 5 mm outlet: discharge with and "
