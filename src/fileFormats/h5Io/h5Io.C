@@ -321,6 +321,35 @@ void writeWhole
 } // End anonymous namespace
 
 
+template<class T>
+void Foam::h5Io::file::writeSharedT
+(
+    const std::string& path,
+    hid_t memType,
+    hid_t fileType,
+    const T* data,
+    const size_t n,
+    const size_t nCols,
+    const std::string& units
+)
+{
+    const std::vector<std::uint64_t> noKeys;
+    if (!collective_)
+    {
+        writeRowsT(path, memType, fileType, data, n, nCols, noKeys, "", units);
+        return;
+    }
+    std::vector<char> b(reinterpret_cast<const char*>(data), reinterpret_cast<const char*>(data + n*nCols));
+    bcast(b);
+    writeRowsT
+    (
+        path, memType, fileType,
+        reinterpret_cast<const T*>(b.data()), b.size()/(sizeof(T)*std::max<size_t>(nCols, 1)),
+        nCols, noKeys, "", units
+    );
+}
+
+
 void Foam::h5Io::file::write
 (
     const std::string& path,
@@ -330,20 +359,7 @@ void Foam::h5Io::file::write
     const std::string& units
 )
 {
-    const std::vector<std::uint64_t> noKeys;
-    if (!collective_)
-    {
-        writeRowsT(path, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data, n, nCols, noKeys, "", units);
-        return;
-    }
-    std::vector<char> b(reinterpret_cast<const char*>(data), reinterpret_cast<const char*>(data + n*nCols));
-    bcast(b);
-    writeRowsT
-    (
-        path, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE,
-        reinterpret_cast<const double*>(b.data()), b.size()/(8*std::max<size_t>(nCols, 1)),
-        nCols, noKeys, "", units
-    );
+    writeSharedT(path, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data, n, nCols, units);
 }
 
 
@@ -356,20 +372,7 @@ void Foam::h5Io::file::write
     const std::string& units
 )
 {
-    const std::vector<std::uint64_t> noKeys;
-    if (!collective_)
-    {
-        writeRowsT(path, H5T_NATIVE_INT64, H5T_STD_I64LE, data, n, nCols, noKeys, "", units);
-        return;
-    }
-    std::vector<char> b(reinterpret_cast<const char*>(data), reinterpret_cast<const char*>(data + n*nCols));
-    bcast(b);
-    writeRowsT
-    (
-        path, H5T_NATIVE_INT64, H5T_STD_I64LE,
-        reinterpret_cast<const std::int64_t*>(b.data()), b.size()/(8*std::max<size_t>(nCols, 1)),
-        nCols, noKeys, "", units
-    );
+    writeSharedT(path, H5T_NATIVE_INT64, H5T_STD_I64LE, data, n, nCols, units);
 }
 
 

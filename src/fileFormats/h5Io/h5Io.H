@@ -165,6 +165,19 @@ class file
         const std::string& units
     );
 
+    //- A replicated dataset: the master's rows (broadcast when collective)
+    template<class T>
+    void writeSharedT
+    (
+        const std::string& path,
+        hid_t memType,
+        hid_t fileType,
+        const T* data,
+        const size_t n,
+        const size_t nCols,
+        const std::string& units
+    );
+
     template<class T>
     std::vector<T> readRowsT
     (
