@@ -17,18 +17,23 @@ Description
     tangential history, kn = 250 N/m, kt = 2/7 kn, e = 0.5, friction 0.5,
     density 2500 kg/m^3, gravity, time step 1/20 of the collision time of
     the smallest pair, Verlet skin 0.3 of the number-mean diameter.
-    Settling uses 1/10 of the collision time (not timed).
+    Settling uses 1/10 of the collision time (not timed). A poly bed
+    settles under 5 g (-settleGravity) until its mean speed is below
+    sqrt(5) mm/s, the added gravity is then ramped down to zero over 0.01 s
+    (-settleRamp) and the bed settles on at g until its mean speed is below
+    1 mm/s: the compaction from the placement's solids fraction is sqrt(5)
+    times faster, and the bed timed is at rest under the real gravity.
 
     Beds:
       mono       d = 0.68 mm, 1e5 beads placed at solids fraction 0.3 in a
                  3 cm x 3 cm flat-walled box (open top), poured and settled
                  until the mean speed is below 1 mm/s
       polyR      R = 10, 20, 50: d uniform over [2 mm/R, 2 mm] by number
-                 (-basis number) or by volume (-basis volume), 5e4 beads
+                 (-basis number) or by volume (-basis volume), 2e4 beads
                  placed at the highest solids fraction random placement
                  reaches (0.45 by number, 0.4 by volume) in a box of
-                 footprint min(3 cm, settled height) and settled (at the
-                 time step of the smallest pair this takes of the order of
+                 footprint min(3 cm, settled height) and settled as above
+                 (at the time step of the smallest pair this takes 1e5 to
                  1e6 steps: a bed cut short by -settleSteps is not at
                  rest, and its startMeanSpeed says so)
       hopper     15540 beads of 0.68 mm poured into the 6 cm hopper STL of
@@ -42,7 +47,7 @@ Usage
     demBench [-bed mono|poly10|poly20|poly50|hopper|discharge]
              [-basis number|volume] [-n N] [-steps S] [-settleSteps S]
              [-packing FILE] [-box L] [-surface STL] [-cache DIR] [-insertOnly]
-             [-ratio R]
+             [-ratio R] [-settleGravity G] [-settleRamp T]
 
     -insertOnly times the placement alone (CPU seconds per particle).
     -packing FILE times the particles of any checkpoint (phase 'glass')
@@ -53,6 +58,7 @@ Usage
 #include "demCloud.H"
 #include "demCheckpoint.H"
 #include "placementGrid.H"
+#include "particleForce.H"
 #include "IStringStream.H"
 #include "OStringStream.H"
 #include "clockTime.H"
@@ -231,20 +237,102 @@ scalar meanSpeed(const dem::particleStore& p)
     return s/max(p.nOwned(), 1);
 }
 
-//- Settle until the mean speed is below restSpeed (checked every 200
-//  steps after the fall time tFall) or maxSteps; true if at rest
-bool settle(dem::demCloud& cloud, const scalar tFall, const label maxSteps)
+//- Gravity added during settling, (factor) m g on every particle: a bed
+//  settles under G g (factor G - 1) and the factor is then ramped to zero
+class settlingGravity
+:
+    public dem::particleForce
 {
+    const vector g_;
+    scalar factor_;
+
+public:
+
+    explicit settlingGravity(const vector& g)
+    :
+        particleForce("settlingGravity"),
+        g_(g),
+        factor_(0)
+    {}
+
+    void setFactor(const scalar f) { factor_ = f; }
+
+    dem::forceSuSp calcCoupled
+    (
+        const dem::particleStore& p,
+        const label i
+    ) const override
+    {
+        return {factor_*p.m()[i]*g_, 0};
+    }
+
+    void addCoupled
+    (
+        const dem::particleStore& p,
+        vector* Su,
+        scalar* /*Sp*/
+    ) const override
+    {
+        const scalar* m = p.m();
+        for (label i = 0; i < p.nOwned(); ++i) Su[i] += factor_*m[i]*g_;
+    }
+};
+
+//- Settle: under G g (extra: the added gravity, null if G = 1) until the
+//  mean speed is below sqrt(G) restSpeed after the fall time at G g, the
+//  added gravity then ramped linearly to zero over tRamp, then at g until
+//  the mean speed is below restSpeed (checked every 200 steps), or
+//  maxSteps in all; true if at rest
+bool settle
+(
+    dem::demCloud& cloud,
+    settlingGravity* extra,
+    const scalar G,
+    const scalar H,
+    const scalar tRamp,
+    const label maxSteps
+)
+{
+    const scalar t0 = cloud.time();
+    const scalar cpu0 = cpuSeconds();
     label s = 0;
+    // 0: under G g, 1: ramp, 2: at g
+    int phase = extra ? 0 : 2;
+    scalar tPhase = t0 + std::sqrt(2*H/(G*9.81));
     bool rest = false;
     while (s < maxSteps)
     {
+        if (phase == 1)
+        {
+            const scalar f = (tPhase - cloud.time())/tRamp;
+            extra->setFactor((G - 1)*max(f, scalar(0)));
+            if (f <= 0)
+            {
+                phase = 2;
+                tPhase = cloud.time();
+            }
+        }
         cloud.step();
-        if
-        (
-            ++s % 200 == 0 && cloud.time() > tFall
-         && meanSpeed(cloud.particles()) < restSpeed
-        )
+        ++s;
+        if (s % 20000 == 0)
+        {
+            Info<< "demBench: settling step " << s << ", t = "
+                << cloud.time() << " s, phase " << phase << ", mean speed "
+                << meanSpeed(cloud.particles()) << " m/s, "
+                << cpuSeconds() - cpu0 << " CPU s" << endl;
+        }
+        if (s % 200 || cloud.time() < tPhase) continue;
+        const scalar v = meanSpeed(cloud.particles());
+        if (phase == 0 && v < std::sqrt(G)*restSpeed)
+        {
+            Info<< "demBench: at rest under " << G << " g at t = "
+                << cloud.time() << " s (" << s << " steps), max overlap/d "
+                << cloud.maxOverlapRatio() << "; ramp to g over " << tRamp
+                << " s" << endl;
+            phase = 1;
+            tPhase = cloud.time() + tRamp;
+        }
+        else if (phase == 2 && v < restSpeed)
         {
             rest = true;
             break;
@@ -253,7 +341,8 @@ bool settle(dem::demCloud& cloud, const scalar tFall, const label maxSteps)
     Info<< "demBench: settled " << s << " steps to t = " << cloud.time()
         << " s (" << (rest ? "at rest" : "step limit") << "), mean speed "
         << meanSpeed(cloud.particles()) << " m/s, max overlap/d "
-        << cloud.maxOverlapRatio() << endl;
+        << cloud.maxOverlapRatio() << ", " << cpuSeconds() - cpu0
+        << " CPU s" << endl;
     return rest;
 }
 
@@ -289,6 +378,8 @@ int main(int argc, char* argv[])
     argList::addOption("cache", "dir", "folder of the settled beds (demBenchCache)");
     argList::addBoolOption("insertOnly", "time the placement of the bed only");
     argList::addOption("ratio", "R", "collisionTimeRatio of the timed run (20)");
+    argList::addOption("settleGravity", "G", "gravity factor while settling, [1, 100] (5 poly, 1 else)");
+    argList::addOption("settleRamp", "T", "time over which G g is ramped to g, (0, 1] s (0.01)");
     argList args(argc, argv, false, false, false);
     const word bed = args.getOrDefault<word>("bed", "mono");
     const word basis = args.getOrDefault<word>("basis", "number");
@@ -311,8 +402,11 @@ int main(int argc, char* argv[])
     );
     const label n = args.getOrDefault<label>
     (
-        "n", poly ? 50000 : (hopper ? 15540 : 100000)
+        "n", poly ? 20000 : (hopper ? 15540 : 100000)
     );
+    const scalar settleG =
+        args.getOrDefault<scalar>("settleGravity", poly ? 5 : 1);
+    const scalar settleRamp = args.getOrDefault<scalar>("settleRamp", 0.01);
     const label settleSteps = args.getOrDefault<label>("settleSteps", 100000000);
     const fileName stl = args.getOrDefault<fileName>
     (
@@ -320,11 +414,15 @@ int main(int argc, char* argv[])
     );
     const fileName cacheDir =
         args.getOrDefault<fileName>("cache", "demBenchCache");
-    if (steps < 1 || n < 1 || settleSteps < 0)
+    if
+    (
+        steps < 1 || n < 1 || settleSteps < 0 || settleG < 1 || settleG > 100
+     || settleRamp <= 0 || settleRamp > 1
+    )
     {
         FatalErrorInFunction
-            << "-steps and -n must be >= 1, -settleSteps >= 0"
-            << exit(FatalError);
+            << "-steps and -n must be >= 1, -settleSteps >= 0, -settleGravity"
+            << " in [1, 100], -settleRamp in (0, 1]" << exit(FatalError);
     }
 
     std::mt19937_64 gen(1);
@@ -339,7 +437,8 @@ int main(int argc, char* argv[])
     const std::string bedName =
         std::string(hopper ? "hopper" : bed.c_str())
       + (poly ? "_" + std::string(basis) : std::string())
-      + "_" + std::to_string(n);
+      + "_" + std::to_string(n)
+      + (settleG != 1 ? "_g" + name(settleG) : std::string());
     fileName packing;
     scalar insertCpu = -1;
 
@@ -360,6 +459,13 @@ int main(int argc, char* argv[])
             const std::string walls = hopper ? hopperWalls(stl, true) : boxWalls(L);
             const dictionary settleDict(IStringStream(physics(0.3*dMean, walls, 10))());
             dem::demCloud cloud(settleDict, vector(0, 0, -9.81));
+            settlingGravity* extra = nullptr;
+            if (settleG != 1)
+            {
+                extra = new settlingGravity(vector(0, 0, -9.81));
+                extra->setFactor(settleG - 1);
+                cloud.addForce(autoPtr<dem::particleForce>(extra));
+            }
             std::uniform_real_distribution<double> u(0, 1);
             scalar H = 0;
             if (hopper)
@@ -418,7 +524,7 @@ int main(int argc, char* argv[])
                     << " cpuPerParticle=" << insertCpu << std::endl;
                 return 0;
             }
-            settle(cloud, std::sqrt(2*H/9.81), settleSteps);
+            settle(cloud, extra, settleG, H, settleRamp, settleSteps);
             demCheckpoint::write(packing, cloud, nullptr, settleDict);
             Info<< "demBench: cached the settled bed in " << packing << endl;
             execv("/proc/self/exe", argv);
