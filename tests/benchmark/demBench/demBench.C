@@ -18,11 +18,14 @@ Description
     density 2500 kg/m^3, gravity, time step 1/20 of the collision time of
     the smallest pair, Verlet skin 0.3 of the number-mean diameter.
     Settling uses 1/10 of the collision time (not timed). A poly bed
-    settles under 5 g (-settleGravity) until its mean speed is below
-    sqrt(5) mm/s, the added gravity is then ramped down to zero over 0.01 s
-    (-settleRamp) and the bed settles on at g until its mean speed is below
-    1 mm/s: the compaction from the placement's solids fraction is sqrt(5)
-    times faster, and the bed timed is at rest under the real gravity.
+    settles under 5 g (-settleGravity) until its mass-weighted rms speed
+    is below sqrt(5) mm/s, the added gravity is then ramped down to zero
+    over 0.01 s (-settleRamp) and the bed settles on at g until its mean
+    speed is below 1 mm/s, or -settleCpu CPU seconds (fines percolating
+    through the skeleton keep the mean speed up long after the skeleton is
+    at rest; startMeanSpeed and startMassRmsSpeed say which): the
+    compaction from the placement's solids fraction is sqrt(5) times
+    faster, and the bed timed is under the real gravity.
 
     Beds:
       mono       d = 0.68 mm, 1e5 beads placed at solids fraction 0.3 in a
@@ -47,7 +50,7 @@ Usage
     demBench [-bed mono|poly10|poly20|poly50|hopper|discharge]
              [-basis number|volume] [-n N] [-steps S] [-settleSteps S]
              [-packing FILE] [-box L] [-surface STL] [-cache DIR] [-insertOnly]
-             [-ratio R] [-settleGravity G] [-settleRamp T]
+             [-ratio R] [-settleGravity G] [-settleRamp T] [-settleCpu S]
 
     -insertOnly times the placement alone (CPU seconds per particle).
     -packing FILE times the particles of any checkpoint (phase 'glass')
@@ -237,6 +240,20 @@ scalar meanSpeed(const dem::particleStore& p)
     return s/max(p.nOwned(), 1);
 }
 
+//- Root mean square speed weighted by mass, sqrt(2 E_kin/M) [m/s]: the
+//  motion of the bed's mass (fines percolating through a skeleton at rest
+//  count little)
+scalar massRmsSpeed(const dem::particleStore& p)
+{
+    scalar e = 0, m = 0;
+    for (label i = 0; i < p.nOwned(); ++i)
+    {
+        e += p.m()[i]*magSqr(p.U()[i]);
+        m += p.m()[i];
+    }
+    return std::sqrt(e/max(m, VSMALL));
+}
+
 //- Gravity added during settling, (factor) m g on every particle: a bed
 //  settles under G g (factor G - 1) and the factor is then ramped to zero
 class settlingGravity
@@ -279,10 +296,11 @@ public:
 };
 
 //- Settle: under G g (extra: the added gravity, null if G = 1) until the
-//  mean speed is below sqrt(G) restSpeed after the fall time at G g, the
-//  added gravity then ramped linearly to zero over tRamp, then at g until
-//  the mean speed is below restSpeed (checked every 200 steps), or
-//  maxSteps in all; true if at rest
+//  mass-weighted rms speed is below sqrt(G) restSpeed after the fall time
+//  at G g, the added gravity then ramped linearly to zero over tRamp,
+//  then at g until the mean speed is below restSpeed (checked every 200
+//  steps), or maxSteps in all, or (maxCpu > 0) maxCpu CPU seconds once at
+//  g; true if at rest
 bool settle
 (
     dem::demCloud& cloud,
@@ -290,7 +308,8 @@ bool settle
     const scalar G,
     const scalar H,
     const scalar tRamp,
-    const label maxSteps
+    const label maxSteps,
+    const scalar maxCpu
 )
 {
     const scalar t0 = cloud.time();
@@ -318,12 +337,12 @@ bool settle
         {
             Info<< "demBench: settling step " << s << ", t = "
                 << cloud.time() << " s, phase " << phase << ", mean speed "
-                << meanSpeed(cloud.particles()) << " m/s, "
+                << meanSpeed(cloud.particles()) << " m/s, by mass "
+                << massRmsSpeed(cloud.particles()) << " m/s, "
                 << cpuSeconds() - cpu0 << " CPU s" << endl;
         }
         if (s % 200 || cloud.time() < tPhase) continue;
-        const scalar v = meanSpeed(cloud.particles());
-        if (phase == 0 && v < std::sqrt(G)*restSpeed)
+        if (phase == 0 && massRmsSpeed(cloud.particles()) < std::sqrt(G)*restSpeed)
         {
             Info<< "demBench: at rest under " << G << " g at t = "
                 << cloud.time() << " s (" << s << " steps), max overlap/d "
@@ -332,15 +351,21 @@ bool settle
             phase = 1;
             tPhase = cloud.time() + tRamp;
         }
-        else if (phase == 2 && v < restSpeed)
+        else if (phase == 2 && meanSpeed(cloud.particles()) < restSpeed)
         {
             rest = true;
             break;
         }
+        else if (phase == 2 && maxCpu > 0 && cpuSeconds() - cpu0 > maxCpu)
+        {
+            break;
+        }
     }
     Info<< "demBench: settled " << s << " steps to t = " << cloud.time()
-        << " s (" << (rest ? "at rest" : "step limit") << "), mean speed "
-        << meanSpeed(cloud.particles()) << " m/s, max overlap/d "
+        << " s (" << (rest ? "at rest" : "step or CPU limit")
+        << "), mean speed " << meanSpeed(cloud.particles())
+        << " m/s, by mass " << massRmsSpeed(cloud.particles())
+        << " m/s, max overlap/d "
         << cloud.maxOverlapRatio() << ", " << cpuSeconds() - cpu0
         << " CPU s" << endl;
     return rest;
@@ -380,6 +405,7 @@ int main(int argc, char* argv[])
     argList::addOption("ratio", "R", "collisionTimeRatio of the timed run (20)");
     argList::addOption("settleGravity", "G", "gravity factor while settling, [1, 100] (5 poly, 1 else)");
     argList::addOption("settleRamp", "T", "time over which G g is ramped to g, (0, 1] s (0.01)");
+    argList::addOption("settleCpu", "S", "CPU seconds after which settling at g stops (0: none)");
     argList args(argc, argv, false, false, false);
     const word bed = args.getOrDefault<word>("bed", "mono");
     const word basis = args.getOrDefault<word>("basis", "number");
@@ -407,6 +433,7 @@ int main(int argc, char* argv[])
     const scalar settleG =
         args.getOrDefault<scalar>("settleGravity", poly ? 5 : 1);
     const scalar settleRamp = args.getOrDefault<scalar>("settleRamp", 0.01);
+    const scalar settleCpu = args.getOrDefault<scalar>("settleCpu", 0);
     const label settleSteps = args.getOrDefault<label>("settleSteps", 100000000);
     const fileName stl = args.getOrDefault<fileName>
     (
@@ -417,12 +444,13 @@ int main(int argc, char* argv[])
     if
     (
         steps < 1 || n < 1 || settleSteps < 0 || settleG < 1 || settleG > 100
-     || settleRamp <= 0 || settleRamp > 1
+     || settleRamp <= 0 || settleRamp > 1 || settleCpu < 0
     )
     {
         FatalErrorInFunction
             << "-steps and -n must be >= 1, -settleSteps >= 0, -settleGravity"
-            << " in [1, 100], -settleRamp in (0, 1]" << exit(FatalError);
+            << " in [1, 100], -settleRamp in (0, 1], -settleCpu >= 0"
+            << exit(FatalError);
     }
 
     std::mt19937_64 gen(1);
@@ -524,7 +552,7 @@ int main(int argc, char* argv[])
                     << " cpuPerParticle=" << insertCpu << std::endl;
                 return 0;
             }
-            settle(cloud, extra, settleG, H, settleRamp, settleSteps);
+            settle(cloud, extra, settleG, H, settleRamp, settleSteps, settleCpu);
             demCheckpoint::write(packing, cloud, nullptr, settleDict);
             Info<< "demBench: cached the settled bed in " << packing << endl;
             execv("/proc/self/exe", argv);
@@ -556,6 +584,7 @@ int main(int argc, char* argv[])
     const label n0 = demCheckpoint::addPacking(packDict, cloud);
     dem::particleStore& p = cloud.particles();
     const scalar startSpeed = meanSpeed(p);
+    const scalar startMassSpeed = massRmsSpeed(p);
     scalar dMin = p.d()[0], dMax = p.d()[0];
     for (label i = 0; i < n0; ++i)
     {
@@ -618,6 +647,7 @@ int main(int argc, char* argv[])
         << " dMin=" << dMin << " dMax=" << dMax
         << " levels=" << cloud.search().nLevels()
         << " startMeanSpeed=" << startSpeed
+        << " startMassRmsSpeed=" << startMassSpeed
         << " particleStepsPerCpuSecond=" << scalar(particleSteps)/cpu
         << " particleStepsPerWallSecond=" << scalar(particleSteps)/wall
         << " cpuSeconds=" << cpu << " wallSeconds=" << wall

@@ -23,18 +23,18 @@ def main(argv):
         d = f["particles/d"][:]
     n = len(d)
     lo, hi = np.array(box[0::2]), np.array(box[1::2])
-    if np.any(x - 0.5*d[:, None] < lo) or np.any(x + 0.5*d[:, None] > hi):
-        sys.exit("checkpointToData.py: particles outside the box %s" % box)
+    if np.any(x < lo) or np.any(x > hi):
+        sys.exit("checkpointToData.py: particle centres outside the box %s" % box)
     with open(argv[2], "w") as o:
         o.write("LIGGGHTS data file from %s\n\n%d atoms\n2 atom types\n\n" % (argv[1], n))
         for a, b, ax in zip(lo, hi, "xyz"):
             o.write("%.9g %.9g %slo %shi\n" % (a, b, ax, ax))
         o.write("\nAtoms\n\n")
         for i in range(n):
-            o.write("%d 1 %.12g %.12g %.12g %.12g %.12g\n" % ((i + 1, d[i], rho) + tuple(x[i])))
+            o.write("%d 1 %.17g %.17g %.17g %.17g %.17g\n" % ((i + 1, d[i], rho) + tuple(x[i])))
         o.write("\nVelocities\n\n")
         for i in range(n):
-            o.write("%d %.12g %.12g %.12g %.12g %.12g %.12g\n" % ((i + 1,) + tuple(U[i]) + tuple(w[i])))
+            o.write("%d %.17g %.17g %.17g %.17g %.17g %.17g\n" % ((i + 1,) + tuple(U[i]) + tuple(w[i])))
     print("checkpointToData.py: %d particles, d %.4g-%.4g m -> %s" % (n, d.min(), d.max(), argv[2]))
 
 

@@ -24,15 +24,15 @@
 # every 100 steps, trapezoidal); demBench's: the particles present at each
 # step.
 #------------------------------------------------------------------------------
-set -u
 [ $# -ge 2 ] || { sed -n 3,12p "$0"; exit 1; }
 P=$(cd "$1" && pwd) || exit 1
+. "$P/etc/bashrc" > /dev/null
+set -u
 mkdir -p "$2" && RUN=$(cd "$2" && pwd) || exit 1
 REPS=${3:-1}
 NREST=${NREST:-5000}; NDIS=${NDIS:-20000}
 PEERS=${PEERS:-$P/../shared/peers}
 D=$(cd "$(dirname "$0")" && pwd)
-. "$P/etc/bashrc" > /dev/null
 command -v liggghts > /dev/null || { echo "no liggghts on PATH" 1>&2; exit 1; }
 command -v demBench > /dev/null || { echo "no demBench (build the project)" 1>&2; exit 1; }
 cd "$RUN" || exit 1
