@@ -299,8 +299,8 @@ public:
 //  mass-weighted rms speed is below sqrt(G) restSpeed after the fall time
 //  at G g, the added gravity then ramped linearly to zero over tRamp,
 //  then at g until the mean speed is below restSpeed (checked every 200
-//  steps), or maxSteps in all, or (maxCpu > 0) maxCpu CPU seconds once at
-//  g; true if at rest
+//  steps), or maxSteps in all, or, once at g, when the settling has
+//  taken maxCpu CPU seconds (maxCpu > 0); true if at rest
 bool settle
 (
     dem::demCloud& cloud,
@@ -405,7 +405,7 @@ int main(int argc, char* argv[])
     argList::addOption("ratio", "R", "collisionTimeRatio of the timed run (20)");
     argList::addOption("settleGravity", "G", "gravity factor while settling, [1, 100] (5 poly, 1 else)");
     argList::addOption("settleRamp", "T", "time over which G g is ramped to g, (0, 1] s (0.01)");
-    argList::addOption("settleCpu", "S", "CPU seconds after which settling at g stops (0: none)");
+    argList::addOption("settleCpu", "S", "settling CPU seconds after which it stops once at g (0: none)");
     argList args(argc, argv, false, false, false);
     const word bed = args.getOrDefault<word>("bed", "mono");
     const word basis = args.getOrDefault<word>("basis", "number");
