@@ -399,9 +399,11 @@ public:
         labelList owners(const UList<point>& x) const;
 
         //- The processor owning each point of this processor's own list
-        //- (collective: every processor's lists are gathered); -1 for a
-        //- point in no subdomain. nAll: the points of all processors
-        //- (0: nothing was claimed, the result is empty)
+        //- (collective: each point is sent to the processors whose
+        //- subdomain box holds it, which answer whether it lies in their
+        //- subdomain; the lowest that does owns it); -1 for a point in no
+        //- subdomain. nAll: the points of all processors (0: the result is
+        //- empty)
         labelList ownersOfLocal(const UList<point>& x, label& nAll) const;
 
         //- Add particles that every processor lists alike (collective):

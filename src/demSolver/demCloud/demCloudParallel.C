@@ -69,25 +69,54 @@ Foam::labelList Foam::dem::demCloud::ownersOfLocal
         nAll = x.size();
         return owners(x);
     }
+    nAll = returnReduce(x.size(), sumOp<label>());
+    if (nAll == 0) return labelList();
+
+    // Each point to the processors whose subdomain box holds it: the
+    // candidates, a superset of its owner
     const label nProcs = Pstream::nProcs();
-    const label me = Pstream::myProcNo();
-    List<List<point>> all(nProcs);
-    all[me] = x;
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
-    label offset = 0;
-    nAll = 0;
+    const List<boundBox>& bb = domain_->bounds();
+    std::vector<std::vector<char>> out(nProcs);
+    std::vector<std::vector<label>> asked(nProcs);
+    forAll(x, k)
+    {
+        for (label q = 0; q < nProcs; ++q)
+        {
+            if (bb[q].contains(x[k]))
+            {
+                byteExchange::append(out[q], x[k]);
+                asked[q].push_back(k);
+            }
+        }
+    }
+    const std::vector<std::vector<char>> in(byteExchange::exchange(out));
+
+    // A byte per point back: 1 if it lies in this subdomain
+    std::vector<std::vector<char>> reply(nProcs);
     for (label q = 0; q < nProcs; ++q)
     {
-        if (q < me) offset += all[q].size();
-        nAll += all[q].size();
+        const char* pos = in[q].data();
+        const label n = label(in[q].size()/sizeof(point));
+        reply[q].resize(n);
+        for (label m = 0; m < n; ++m)
+        {
+            label c = -1;
+            reply[q][m] = domain_->contains(byteExchange::take<point>(pos), c);
+        }
     }
-    if (nAll == 0) return labelList();
-    const labelList own
-    (
-        owners(ListListOps::combine<List<point>>(all, accessOp<List<point>>()))
-    );
-    return labelList(SubList<label>(own, x.size(), offset));
+    const std::vector<std::vector<char>> claims(byteExchange::exchange(reply));
+
+    // The lowest claiming processor owns it, as owners() decides
+    labelList own(x.size(), -1);
+    for (label q = 0; q < nProcs; ++q)
+    {
+        forAll(asked[q], m)
+        {
+            const label k = asked[q][m];
+            if (claims[q][m] && own[k] < 0) own[k] = q;
+        }
+    }
+    return own;
 }
 
 
