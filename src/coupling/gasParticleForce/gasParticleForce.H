@@ -16,12 +16,12 @@ Description
     [Pa/m], gasY; a particle not located in the mesh (cell -1, e.g.
     inserted during the step) feels no gas force until it is located.
     K is evaluated (the coupling's dragUpdate):
+      - fluidStep (default): once per fluid step, by the coupling, at the
+        slip of the start of the step (particle field gasK [kg/s]), frozen
+        with the gas fields; the force K (u - v) still uses the particle's current
+        velocity, implicitly;
       - demStep: at every DEM step, with the particle's current
-        (predicted) velocity in the slip;
-      - fluidStep: once per fluid step, by the coupling, at the slip of
-        the start of the step (particle field gasK [kg/s]), frozen with the
-        gas fields; the force K (u - v) still uses the particle's current
-        velocity, implicitly.
+        (predicted) velocity in the slip.
     freeze() forms, once per fluid step, the pressure force (demStep) or
     the whole S_u (fluidStep) of every particle (particle field gasSu
     [N]), so that a DEM step adds at most K u to it.

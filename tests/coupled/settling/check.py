@@ -3,8 +3,11 @@
 of the drag law's force balance (Schiller-Naumann, formulation A: drag +
 pressure-gradient force = weight), within 1 %; the momentum the particles
 gained equals what the gas lost at every fluid step (printed to 12
-digits: 1e-9 relative). Exit 1 on failure."""
+digits: 1e-9 relative); the log names the drag update of the case's
+dragUpdate (fluidStep, the default, or demStep: settlingDemStep).
+Exit 1 on failure."""
 import math
+import re
 import sys
 sys.path.insert(0, sys.argv[2] if len(sys.argv) > 2 else ".")
 from foamFields import latestTime, readField, momentumImbalance
@@ -31,5 +34,13 @@ imbalance, nSteps = momentumImbalance(f"{case}/log.dpmHopperFoam")
 print(f"settling: momentum gained by the particles against lost by the gas "
       f"over {nSteps} fluid steps: largest relative difference {imbalance:.2e}")
 ok = ok and nSteps > 100 and imbalance < 1e-9
+with open(f"{case}/constant/demProperties") as f:
+    demStep = re.search(r"dragUpdate\s+demStep", f.read()) is not None
+with open(f"{case}/log.dpmHopperFoam") as f:
+    mode = re.search(r"coefficient per (\w+) step", f.read())
+expected = "DEM" if demStep else "fluid"
+print(f"settling: drag coefficient per {mode.group(1) if mode else '?'} step "
+      f"(expected {expected})")
+ok = ok and mode is not None and mode.group(1) == expected
 print("settling:", "PASSED" if ok else "FAILED")
 sys.exit(0 if ok else 1)

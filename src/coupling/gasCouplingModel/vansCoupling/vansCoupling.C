@@ -52,11 +52,11 @@ Foam::dictionary voidFractionDict(const Foam::dictionary& dict)
     return d;
 }
 
-//- dragUpdate: true for fluidStep (K frozen over the fluid step), false
-//- for demStep (the default)
+//- dragUpdate: true for fluidStep (K frozen over the fluid step, the
+//- default), false for demStep
 bool frozenDrag(const Foam::dictionary& dict)
 {
-    const Foam::word w = dict.getOrDefault<Foam::word>("dragUpdate", "demStep");
+    const Foam::word w = dict.getOrDefault<Foam::word>("dragUpdate", "fluidStep");
     if (w != "demStep" && w != "fluidStep")
     {
         FatalIOErrorInFunction(dict)

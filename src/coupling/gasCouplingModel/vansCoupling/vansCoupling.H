@@ -19,10 +19,10 @@ Description
          (gasParticleForce); the velocity is that of the fluxes,
          reconstruct(alpha_f phi)/alpha, not the cell-centred U, which
          oscillates next to a jump of the drag (a bed's edge); with
-         dragUpdate fluidStep also the drag law's implicit coefficient K
-         of each particle at its slip at the start of the step, frozen
-         with the gas over the step (the force K (u - v) uses the current
-         particle velocity); with demStep (default) K is evaluated at
+         dragUpdate fluidStep (default) also the drag law's implicit
+         coefficient K of each particle at its slip at the start of the
+         step, frozen with the gas over the step (the force K (u - v) uses
+         the current particle velocity); with demStep K is evaluated at
          every DEM step;
       3. the DEM sub-cycles N equal steps to the end of the fluid step, N
          the fewest within the DEM step's limit (demCloud::subCycle); the
@@ -58,7 +58,7 @@ Usage
         alphaMin      | lower limit of the gas fraction, in (0, 1) | no  | 0.3
         voidFraction  | dictionary, see voidFractionModel     | no       | { type centre; }
         interpolation | cell or cellPoint                     | no       | cell
-        dragUpdate    | drag coefficient per demStep or fluidStep | no   | demStep
+        dragUpdate    | drag coefficient per demStep or fluidStep | no   | fluidStep
     \endtable
     \verbatim
     gasCoupling twoWay;

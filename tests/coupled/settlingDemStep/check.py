@@ -1,0 +1,1 @@
+../settling/check.py
