@@ -100,7 +100,7 @@ int main(int argc, char *argv[])
         const label n0 = cloud.particles().nOwned();
         const label nSteps = coupling->evolve(runTime.value());
         monitor.addSteps(nSteps, (n0 + cloud.particles().nOwned())/2);
-        caseFunctions.removeLost();
+        caseFunctions.removeLost(coupling->locatesParticles());
 
         Info<< "Time = " << runTime.timeName() << ", " << nSteps
             << " DEM steps" << nl;

@@ -476,16 +476,27 @@ void Foam::demCaseFunctions::checkTimeSteps()
 }
 
 
-void Foam::demCaseFunctions::removeLost()
+void Foam::demCaseFunctions::removeLost(const bool located)
 {
     dem::domainGuard* guard = dem::domainGuard::find(cloud_);
     if (!guard) return;
     dem::particleStore& p = cloud_.particles();
-    const label nOutside = locator_.locate(p);
-    if (returnReduce(nOutside, sumOp<label>()) == 0) return;
     // The cell field follows the particles; outside(i) is evaluated before
     // any particle at index <= i moves
     const label* cells = particleLocator::cellField(p).data();
+    label nOutside = 0;
+    if (located)
+    {
+        for (label i = 0; i < p.nOwned(); ++i)
+        {
+            nOutside += (cells[i] < 0);
+        }
+    }
+    else
+    {
+        nOutside = locator_.locate(p);
+    }
+    if (returnReduce(nOutside, sumOp<label>()) == 0) return;
     std::vector<bool> lost(p.nOwned(), false);
     DynamicList<label> outside;
     DynamicList<point> x;

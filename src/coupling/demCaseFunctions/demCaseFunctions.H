@@ -144,8 +144,10 @@ public:
 
     //- Remove, as lost, the particles outside the mesh that no outlet
     //- claims (see dem::domainGuard; the guard checks the domain box,
-    //- by default the mesh's bounding box, after every DEM step)
-    void removeLost();
+    //- by default the mesh's bounding box, after every DEM step).
+    //- located: the particle field "cell" is that of the current
+    //- positions (gasCouplingModel::locatesParticles), not located again
+    void removeLost(const bool located = false);
 
     //- Print the insertion, discharge and loss summary
     void report(Ostream& os) const;

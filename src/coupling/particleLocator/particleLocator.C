@@ -39,17 +39,18 @@ void Foam::particleLocator::calcGeometry()
     const cellList& cells = mesh_.cells();
     const labelList& own = mesh_.faceOwner();
 
-    faceNormal_.setSize(mesh_.nFaces());
-    faceOffset_.setSize(mesh_.nFaces());
+    // Face planes: unit normal (out of the owner) and offset
+    List<vector> faceNormal(mesh_.nFaces());
+    scalarList faceOffset(mesh_.nFaces());
     // Largest distance of a face point from the face's plane
     scalarList warp(mesh_.nFaces(), Zero);
     forAll(faces, f)
     {
-        faceNormal_[f] = Sf[f]/mag(Sf[f]);
-        faceOffset_[f] = faceNormal_[f] & Cf[f];
+        faceNormal[f] = Sf[f]/mag(Sf[f]);
+        faceOffset[f] = faceNormal[f] & Cf[f];
         for (const label pi : faces[f])
         {
-            warp[f] = max(warp[f], mag((faceNormal_[f] & pts[pi]) - faceOffset_[f]));
+            warp[f] = max(warp[f], mag((faceNormal[f] & pts[pi]) - faceOffset[f]));
         }
     }
 
@@ -57,7 +58,10 @@ void Foam::particleLocator::calcGeometry()
     const scalar roundOff = 1e-12*(mag(bounds_.max()) + mag(bounds_.min()));
     cellStart_.setSize(mesh_.nCells() + 1);
     cellStart_[0] = 0;
-    cellFaces_.setSize(2*mesh_.nInternalFaces() + mesh_.nBoundaryFaces());
+    const label nEntries = 2*mesh_.nInternalFaces() + mesh_.nBoundaryFaces();
+    cellFaces_.setSize(nEntries);
+    entryNormal_.setSize(nEntries);
+    entryOffset_.setSize(nEntries);
     margin_.setSize(mesh_.nCells());
     label e = 0;
     forAll(cells, c)
@@ -65,7 +69,11 @@ void Foam::particleLocator::calcGeometry()
         scalar m = 0;
         for (const label f : cells[c])
         {
-            cellFaces_[e++] = (own[f] == c ? f + 1 : -(f + 1));
+            const bool owner = (own[f] == c);
+            cellFaces_[e] = (owner ? f + 1 : -(f + 1));
+            entryNormal_[e] = owner ? faceNormal[f] : -faceNormal[f];
+            entryOffset_[e] = owner ? faceOffset[f] : -faceOffset[f];
+            ++e;
             m = max(m, warp[f]);
         }
         cellStart_[c + 1] = e;

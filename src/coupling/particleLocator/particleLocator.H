@@ -27,7 +27,7 @@ Description
     mesh with warped faces).
 
     The face planes and the cells' face lists (compact) are available to
-    the void fraction and interpolation (plane(), cellFaces()).
+    the void fraction and interpolation (distance(), normal(), cellStart()).
 
     Located as a store, the cells are the particle field "cell" (declared
     by the first locate), which follows the particles through insertion,
@@ -80,16 +80,18 @@ class particleLocator
         //- Maximum number of walk steps from the seed
         label maxWalk_;
 
-        //- Face planes: unit normal (out of the owner) and offset, the
-        //  signed distance of x being n & x - offset
-        List<vector> faceNormal_;
-        scalarList faceOffset_;
-
         //- The faces of each cell, compact: entries cellStart_[c] to
         //  cellStart_[c+1] of cellFaces_, the face label f as f + 1 where
         //  c owns f and as -(f + 1) where it is f's neighbour
         labelList cellStart_;
         labelList cellFaces_;
+
+        //- The face planes of the entries of cellFaces_, outward from
+        //  their cell: unit normal and offset, the signed distance of x
+        //  being n & x - offset (each internal face twice, contiguous per
+        //  cell)
+        List<vector> entryNormal_;
+        scalarList entryOffset_;
 
         //- Per cell: inside every face plane by more than this is inside
         scalarList margin_;
@@ -139,16 +141,13 @@ public:
             //- cellFaces() (positive outside the cell of the entry)
             scalar distance(const label e, const point& x) const
             {
-                const label f = faceOf(e);
-                const scalar s = (faceNormal_[f] & x) - faceOffset_[f];
-                return cellFaces_[e] > 0 ? s : -s;
+                return (entryNormal_[e] & x) - entryOffset_[e];
             }
 
             //- Outward unit normal of face entry e
-            vector normal(const label e) const
+            const vector& normal(const label e) const
             {
-                const vector& n = faceNormal_[faceOf(e)];
-                return cellFaces_[e] > 0 ? n : -n;
+                return entryNormal_[e];
             }
 
             //- Face label of face entry e

@@ -11,7 +11,7 @@ Description
     each part (vansCoupling::cpuTimes, thread CPU time): the DEM sub-steps
     without the gas force, locate (the coupling's, and the solver's check
     for particles outside the mesh, demCaseFunctions::removeLost, which
-    locates them again), void fraction, interpolation, drag (the
+    takes the coupling's cells), void fraction, interpolation, drag (the
     coefficients and the per-step force), exchange and the fluid solve,
     and their ratios to the DEM time.
 
@@ -185,7 +185,7 @@ int main(int argc, char *argv[])
         ++runTime;
         model->evolve(runTime.value());
         const double cpu0 = threadCpu();
-        caseFunctions.removeLost();
+        caseFunctions.removeLost(model->locatesParticles());
         if (k >= warmup) cpuGuard += threadCpu() - cpu0;
         Info<< "Time = " << runTime.timeName() << nl;
     }
@@ -209,8 +209,8 @@ int main(int argc, char *argv[])
     if (vans)
     {
         ct = vans->cpuTime();
-        // The solver's check for particles outside the mesh locates them
-        // again (demCaseFunctions::removeLost): counted with the locate
+        // The solver's check for particles outside the mesh (demCaseFunctions
+        // ::removeLost, with the coupling's cells): counted with the locate
         ct.locate += cpuGuard;
     }
     else

@@ -854,6 +854,67 @@ TEST(voidFraction, dividedShortcutsEqualSatellites)
 }
 
 
+// The same near the edges and corners of the cells, where the points
+// beyond one face are tested against the neighbour's other planes and
+// walk on from there (to the cell across an edge or a corner): particles
+// around the mesh points and edge midpoints of the sheared, graded mesh
+TEST(voidFraction, dividedShortcutsEqualSatellitesAtEdgesAndCorners)
+{
+    testCase c(10, 6, 4, shearedVertices, "3 0.5 2");
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    dividedVoidFraction vf(dictFrom("type divided;"), mesh, locator);
+
+    std::mt19937 gen(29);
+    std::uniform_real_distribution<double> u(0, 1);
+    dem::particleStore p;
+    const label n = 4000;
+    const pointField& pts = mesh.points();
+    const edgeList& edges = mesh.edges();
+    for (label i = 0; i < n; ++i)
+    {
+        const point x0 =
+            i % 2
+          ? pts[label(u(gen)*pts.size()) % pts.size()]
+          : edges[label(u(gen)*edges.size()) % edges.size()].centre(pts);
+        const vector dx(u(gen) - 0.5, u(gen) - 0.5, u(gen) - 0.5);
+        p.add(x0 + 0.03*dx, Zero, Zero, 0.01 + 0.05*u(gen), 0, 2500);
+    }
+    locator.locate(p);
+    vf.weights(p);
+    const label* cell = particleLocator::cellField(p).data();
+    label nThree = 0, nFour = 0;
+    scalar Vp = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (cell[i] < 0) continue;
+        Vp += constant::mathematical::pi/6*pow3(p.d()[i]);
+        const std::map<label, scalar> ref = satelliteReference
+        (
+            mesh, vf.satelliteOffsets(), p.x()[i], 0.5*p.d()[i], cell[i]
+        );
+        const SubList<label> cells = vf.particleCells(i);
+        const SubList<scalar> w = vf.particleWeights(i);
+        ASSERT_EQ(label(ref.size()), cells.size()) << i;
+        forAll(cells, k)
+        {
+            ASSERT_EQ(ref.count(cells[k]), 1u) << i;
+            EXPECT_NEAR(w[k], ref.at(cells[k]), 1e-15) << i;
+        }
+        nThree += (cells.size() >= 3);
+        nFour += (cells.size() >= 4);
+    }
+    // Particles over an edge (three or more cells) and a corner (four or
+    // more) are common
+    EXPECT_GT(nThree, n/5);
+    EXPECT_GT(nFour, n/10);
+
+    volScalarField alphaP(makeScalar(mesh, "alphaP"));
+    vf.alphaP(alphaP);
+    EXPECT_NEAR(gSum(alphaP.primitiveField()*mesh.V().field())/Vp, 1, 1e-12);
+}
+
+
 // cellPoint with the tetrahedra found once (pyramid of the face first):
 // the value of OpenFOAM's interpolationCellPoint in the tetrahedron of the
 // full search (polyMeshTetDecomposition::findTet), on a mesh with warped

@@ -148,15 +148,21 @@ public:
             const scalar phi = 1 - alpha;
             const scalar a2 = alpha*alpha;
             // The inertial term multiplied through by <Re>^((1 + 4 phi)/2),
-            // finite at <Re> = 0
-            const scalar ReN = std::pow(ReMean, 0.5 + 2*phi);
-            const scalar inertial =
-                0.413/(24*a2)
-               *(
-                    ReMean/alpha + 3*alpha*phi*ReMean
-                  + 8.4*std::pow(ReMean, 0.657)
-                )
-               *ReN/(ReN + std::pow(10.0, 3*phi));
+            // finite at <Re> = 0, where it vanishes; the powers as
+            // exponentials of one logarithm (10^(3 phi) = e^(3 phi ln 10))
+            scalar inertial = 0;
+            if (ReMean > 0)
+            {
+                const scalar lnRe = std::log(ReMean);
+                const scalar ReN = std::exp((0.5 + 2*phi)*lnRe);
+                inertial =
+                    0.413/(24*a2)
+                   *(
+                        ReMean/alpha + 3*alpha*phi*ReMean
+                      + 8.4*std::exp(0.657*lnRe)
+                    )
+                   *ReN/(ReN + std::exp(3*phi*2.302585092994046));
+            }
             return 10*phi/a2 + a2*(1 + 1.5*std::sqrt(phi)) + inertial;
         }
 

@@ -70,6 +70,11 @@ public:
     //- Adjust the fluid step before it is taken (Courant limit of a gas);
     //- a granular run keeps controlDict's deltaT
     virtual void setDeltaT(Time& runTime) const {}
+
+    //- Whether evolve() ends with every particle located at its final
+    //- position (particleLocator's particle field "cell"), so that the
+    //- solver's check for lost particles need not locate them again
+    virtual bool locatesParticles() const { return false; }
 };
 
 } // End namespace Foam

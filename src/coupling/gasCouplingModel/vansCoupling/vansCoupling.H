@@ -176,6 +176,9 @@ public:
 
     void setDeltaT(Time& runTime) const override;
 
+    //- The particles are located at the end of every step (step 4)
+    bool locatesParticles() const override { return true; }
+
     const vansGas& gas() const { return gas_; }
 
     const particleLocator& locator() const { return locator_; }

@@ -1,5 +1,6 @@
 #include "dividedVoidFraction.H"
 #include "addToRunTimeSelectionTable.H"
+#include <algorithm>
 
 namespace Foam
 {
@@ -17,7 +18,10 @@ Foam::dividedVoidFraction::dividedVoidFraction
 :
     voidFractionModel(mesh, locator),
     satellites_(nPoints),
-    reach_(cbrt(22.0/29.0)),
+    directions_(14),
+    r1_(cbrt(8.0/29.0)),
+    r2_(cbrt(22.0/29.0)),
+    reach_(r2_),
     nPointsOutside_(0),
     maxWalk_(8)
 {
@@ -32,14 +36,13 @@ Foam::dividedVoidFraction::dividedVoidFraction
     }
 
     // 6 axis directions and 8 diagonals
-    List<vector> dirs(14);
     label j = 0;
     for (direction c = 0; c < 3; ++c)
     {
         for (const scalar s : {-1.0, 1.0})
         {
-            dirs[j] = Zero;
-            dirs[j++][c] = s;
+            directions_[j] = Zero;
+            directions_[j++][c] = s;
         }
     }
     for (const scalar sx : {-1.0, 1.0})
@@ -48,19 +51,32 @@ Foam::dividedVoidFraction::dividedVoidFraction
         {
             for (const scalar sz : {-1.0, 1.0})
             {
-                dirs[j++] = vector(sx, sy, sz)/sqrt(3.0);
+                directions_[j++] = vector(sx, sy, sz)/sqrt(3.0);
             }
         }
     }
 
-    const scalar r1 = cbrt(8.0/29.0);
-    const scalar r2 = cbrt(22.0/29.0);
+    // The work lists for the cell with the most faces
+    label maxFaces = 0;
+    for (label c = 0; c < mesh.nCells(); ++c)
+    {
+        maxFaces = max
+        (
+            maxFaces, locator.cellStart()[c + 1] - locator.cellStart()[c]
+        );
+    }
+    // (those of the particle's cell, then those of a neighbour)
+    crossing_.setSize(2*maxFaces);
+    crossingDistance_.setSize(2*maxFaces);
+    crossingNormal_.setSize(2*maxFaces);
+    count_.setSize(maxFaces + 1);
+
     label k = 0;
     satellites_[k++] = Zero;
-    for (const vector& e : dirs)
+    for (const vector& e : directions_)
     {
-        satellites_[k++] = r1*e;
-        satellites_[k++] = r2*e;
+        satellites_[k++] = r1_*e;
+        satellites_[k++] = r2_*e;
     }
 }
 
@@ -109,23 +125,49 @@ Foam::label Foam::dividedVoidFraction::findCell
 }
 
 
-bool Foam::dividedVoidFraction::clear
+Foam::label Foam::dividedVoidFraction::crossingPlanes
 (
     const point& x,
     const scalar reach,
     const label celli,
-    const label facei
-) const
+    const label facei,
+    const label m0
+)
 {
     const particleLocator& loc = locator_;
+    label m = m0;
     for (label e = loc.cellStart()[celli]; e < loc.cellStart()[celli + 1]; ++e)
     {
-        if (loc.faceOf(e) != facei && !(loc.distance(e, x) < -reach))
+        if (loc.faceOf(e) == facei) continue;
+        const scalar s = loc.distance(e, x);
+        if (!(s < -reach))
         {
-            return false;
+            crossing_[m] = e;
+            crossingDistance_[m] = s;
+            crossingNormal_[m] = loc.normal(e);
+            ++m;
         }
     }
-    return true;
+    return m;
+}
+
+
+void Foam::dividedVoidFraction::add
+(
+    const label start,
+    const label c,
+    const scalar w
+)
+{
+    for (label e = start; e < cells_.size(); ++e)
+    {
+        if (cells_[e] == c)
+        {
+            weights_[e] += w;
+            return;
+        }
+    }
+    append(c, w);
 }
 
 
@@ -144,94 +186,123 @@ void Foam::dividedVoidFraction::addParticle
 
     // The faces whose planes the satellite points can cross: only they can
     // separate a point from the cell (the others are farther than reach)
-    crossing_.clear();
-    crossingDistance_.clear();
-    crossingNormal_.clear();
-    for (label e = loc.cellStart()[celli]; e < loc.cellStart()[celli + 1]; ++e)
-    {
-        const scalar s = loc.distance(e, x);
-        if (!(s < -reach))
-        {
-            crossing_.append(e);
-            crossingDistance_.append(s);
-            crossingNormal_.append(loc.normal(e));
-        }
-    }
-    if (crossing_.empty())
+    const label m = crossingPlanes(x, reach, celli, -1, 0);
+    if (m == 0)
     {
         // The whole sphere of points is in the cell
         append(celli, 1);
         return;
     }
-    // Per crossing face: the cell beyond it if every point beyond the
-    // face lies in that cell (the points are inside its other planes), -2
-    // not known yet, -1 not so
-    beyond_.setSize(crossing_.size());
-    beyond_ = -2;
 
-    const label start = cells_.size();
-    append(celli, 1);       // the centre, and the shares of lost points
+    // Each point's crossing face of the largest positive signed distance
+    // (the walk's first step; the first such face on a tie), or m if it is
+    // inside all of them. The distance of the points along direction e
+    // from a plane of normal n is the centre's plus r (e & n), r = R r1 or
+    // R r2: one product per point and plane, branch-free selects
+    const scalar R1 = R*r1_;
+    const scalar R2 = R*r2_;
     for (label k = 1; k < nPoints; ++k)
     {
-        // Signed distances of the point from the crossing planes, from
-        // the centre's
-        const vector o(R*satellites_[k]);
-        scalar worst = 0;
-        label worstJ = -1;
-        forAll(crossing_, j)
+        worst_[k] = 0;
+        beyondOf_[k] = m;
+    }
+    for (label j = 0; j < m; ++j)
+    {
+        const vector& n = crossingNormal_[j];
+        const scalar dj = crossingDistance_[j];
+        forAll(directions_, di)
         {
-            const scalar s = crossingDistance_[j] + (o & crossingNormal_[j]);
-            if (s > worst)
-            {
-                worst = s;
-                worstJ = j;
-            }
+            const scalar q = directions_[di] & n;
+            const label k1 = 1 + 2*di;
+            const label k2 = k1 + 1;
+            const scalar s1 = dj + R1*q;
+            const scalar s2 = dj + R2*q;
+            const label b1 = (s1 > worst_[k1]);
+            const label b2 = (s2 > worst_[k2]);
+            worst_[k1] = std::max(worst_[k1], s1);
+            worst_[k2] = std::max(worst_[k2], s2);
+            beyondOf_[k1] += b1*(j - beyondOf_[k1]);
+            beyondOf_[k2] += b2*(j - beyondOf_[k2]);
         }
-        const point xk(x + o);
-
-        label c = celli;
-        if (worstJ >= 0)
+    }
+    // Counted per face by comparisons (an increment of count_[beyondOf_[k]]
+    // per point would chain through memory)
+    label nBeyond = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        label c = 0;
+        for (label k = 1; k < nPoints; ++k)
         {
-            const label next = loc.across(crossing_[worstJ], celli);
+            c += (beyondOf_[k] == j);
+        }
+        count_[j] = c;
+        nBeyond += c;
+    }
+    count_[m] = nPoints - 1 - nBeyond;
+
+    // The centre, the points inside every crossing plane, and the shares
+    // of lost points
+    const label start = cells_.size();
+    append(celli, 1 + count_[m]);
+    for (label j = 0; j < m; ++j)
+    {
+        if (!count_[j]) continue;
+        const label next = loc.across(crossing_[j], celli);
+        // The planes of next, other than the face to celli, that the
+        // points can cross: a point beyond j inside them is in next (the
+        // walk's first step ends there)
+        const label mNext =
+            next < 0
+          ? m
+          : crossingPlanes(x, reach, next, loc.faceOf(crossing_[j]), m);
+        if (next >= 0 && mNext == m)
+        {
+            add(start, next, count_[j]);
+            continue;
+        }
+        label nNext = 0;
+        for (label k = 1; k < nPoints; ++k)
+        {
+            if (beyondOf_[k] != j) continue;
+            const vector o(R*satellites_[k]);
+            const point xk(x + o);
+            label c = -1;
             if (next < 0)
             {
+                // Beyond a boundary face: outside, or (non-convex domain)
+                // in another part of the mesh: the locator's search decides
                 c = loc.findCell(xk);
             }
             else
             {
-                if (beyond_[worstJ] == -2)
+                bool inNext = true;
+                for (label p = m; p < mNext && inNext; ++p)
                 {
-                    beyond_[worstJ] =
-                        clear(x, reach, next, loc.faceOf(crossing_[worstJ]))
-                      ? next : -1;
+                    inNext = !(crossingDistance_[p] + (o & crossingNormal_[p]) > 0);
                 }
-                // The walk's first step ends in next, or it walks on
-                c = beyond_[worstJ] >= 0 ? next : findCell(xk, next);
+                if (inNext)
+                {
+                    ++nNext;
+                    continue;
+                }
+                c = findCell(xk, next);
             }
-        }
-        if (c < 0)
-        {
-            if (Pstream::parRun())
+            if (c < 0)
             {
-                // Maybe in another processor's cells
-                appendRemote(xk, 1);
-                continue;
+                if (Pstream::parRun())
+                {
+                    // Maybe in another processor's cells
+                    appendRemote(xk, 1);
+                    continue;
+                }
+                ++nPointsOutside_;
+                c = celli;
             }
-            ++nPointsOutside_;
-            c = celli;
+            add(start, c, 1);
         }
-        label e = start;
-        while (e < cells_.size() && cells_[e] != c)
+        if (nNext)
         {
-            ++e;
-        }
-        if (e < cells_.size())
-        {
-            weights_[e] += 1;
-        }
-        else
-        {
-            append(c, 1);
+            add(start, next, nNext);
         }
     }
 }

@@ -36,17 +36,19 @@ Description
     warped faces the planes of the face centres and area vectors decide.
     Shortcuts that give the walk's result without walking: a particle
     whose outer shell (radius 0.912 R) lies inside all face planes of its
-    cell puts its whole volume there; a point beyond one face goes to the
-    cell across it without a test when the outer shell lies inside all
-    other face planes of that cell (checked once per particle and face). A point beyond a
+    cell puts its whole volume there; otherwise only the planes the outer
+    shell crosses are tested, the points' distances from them formed from
+    the centre's and the directions' projections on the normal; a point
+    beyond such a face goes to the cell across it without a walk when it
+    is inside that cell's other planes the outer shell crosses (all of
+    the face's points at once when there are none). A point beyond a
     boundary face, or a walk longer than 8 steps, is left to the
     particleLocator's search (exact; needed only where the domain is not
     convex). In a parallel run a point outside this processor's mesh goes
     to the cell of the processor that holds it (voidFractionModel's shares
     on other processors); a point outside the whole mesh (beyond a wall)
     gives its share back to the particle's own cell, so the solid volume
-    is conserved. Only the faces whose planes the outer shell
-    crosses are tested for each point (often none: no look-up at all).
+    is conserved.
     The mesh must not move (the locator's planes are those of the start).
 
 Usage
@@ -64,6 +66,7 @@ SourceFiles
 #define dividedVoidFraction_H
 
 #include "voidFractionModel.H"
+#include "FixedList.H"
 
 namespace Foam
 {
@@ -75,6 +78,12 @@ class dividedVoidFraction
     //- Offsets of the satellite points for a unit radius (the centre first)
     List<vector> satellites_;
 
+    //- The 14 unit directions of the shells; satellite point 1 + 2 d is
+    //- at radius r1_ along direction d, point 2 + 2 d at r2_
+    List<vector> directions_;
+    scalar r1_;
+    scalar r2_;
+
     //- Radius of the outer shell of points, for a unit radius
     scalar reach_;
 
@@ -84,27 +93,38 @@ class dividedVoidFraction
     //- Walk steps before the locator's search
     label maxWalk_;
 
-    //- Work lists: the face entries of the particle's cell whose planes
-    //- the points can cross, the centre's signed distances from them and
-    //- their outward normals, and the cell beyond each if all points
-    //- beyond that face are in it (-1 not, -2 not known yet)
-    DynamicList<label> crossing_;
-    DynamicList<scalar> crossingDistance_;
-    DynamicList<vector> crossingNormal_;
-    List<label> beyond_;
+    //- Work lists, sized for the cell with the most faces: the face
+    //- entries of the particle's cell whose planes the points can cross,
+    //- the centre's signed distances from them, their outward normals,
+    //- and the number of points beyond each (the last entry: in the cell)
+    labelList crossing_;
+    scalarList crossingDistance_;
+    List<vector> crossingNormal_;
+    labelList count_;
+
+    //- Per satellite point of the current particle: the crossing face it
+    //- is farthest beyond (or the number of crossing faces: inside all),
+    //- and that largest signed distance (or zero)
+    FixedList<label, 29> beyondOf_;
+    FixedList<scalar, 29> worst_;
 
     //- Cell of a satellite point (-1 outside), walking from celli
     label findCell(const point& x, label celli) const;
 
-    //- Whether the sphere of radius reach at x lies inside every face
-    //- plane of celli except that of facei (by more than nothing)
-    bool clear
+    //- The face entries of celli, except that of facei, whose planes the
+    //- sphere of radius reach at x crosses (or touches), into crossing_,
+    //- crossingDistance_ and crossingNormal_ from entry m0; the new size
+    label crossingPlanes
     (
         const point& x,
         const scalar reach,
         const label celli,
-        const label facei
-    ) const;
+        const label facei,
+        const label m0
+    );
+
+    //- Add w to the current particle's entry of cell c (from entry start)
+    void add(const label start, const label c, const scalar w);
 
     void beginWeights() override;
     void addParticle(const point& x, const scalar d, const label celli) override;

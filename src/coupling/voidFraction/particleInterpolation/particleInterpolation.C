@@ -3,6 +3,40 @@
 #include "tetIndices.H"
 #include "fvcGrad.H"
 
+namespace
+{
+//- Barycentric coordinates of x in the tetrahedron (a, b, c, d), as
+//- tetrahedron::pointToBarycentric (the same system, solved by Cramer's
+//- rule with one division)
+inline Foam::barycentric toBarycentric
+(
+    const Foam::point& a,
+    const Foam::point& b,
+    const Foam::point& c,
+    const Foam::point& d,
+    const Foam::point& x
+)
+{
+    using namespace Foam;
+    const vector e0(a - d);
+    const vector e1(b - d);
+    const vector e2(c - d);
+    const vector r(x - d);
+    const vector n0(e1 ^ e2);
+    const scalar det = e0 & n0;
+    if (mag(det) < SMALL)
+    {
+        // Degenerate, as tetrahedron::pointToBarycentric
+        return barycentric(0.25, 0.25, 0.25, 0.25);
+    }
+    const scalar inv = 1/det;
+    const scalar b0 = (r & n0)*inv;
+    const scalar b1 = (r & (e2 ^ e0))*inv;
+    const scalar b2 = (r & (e0 ^ e1))*inv;
+    return barycentric(b0, b1, b2, 1 - (b0 + b1 + b2));
+}
+}
+
 Foam::particleInterpolation::particleInterpolation
 (
     const dictionary& dict,
@@ -33,6 +67,7 @@ void Foam::particleInterpolation::findTet
     const point& x,
     const label celli,
     tetIndices& best,
+    triFace& tri,
     barycentric& b
 ) const
 {
@@ -40,6 +75,7 @@ void Foam::particleInterpolation::findTet
     const point& C = mesh_.cellCentres()[celli];
     const vectorField& Cf = mesh_.faceCentres();
     const vectorField& Sf = mesh_.faceAreas();
+    const pointField& pts = mesh_.points();
 
     // The face of the pyramid containing x: the largest fraction of the
     // way from the centre to the face's plane (the sign of S_f cancels)
@@ -69,13 +105,16 @@ void Foam::particleInterpolation::findTet
             for (label tetPti = 1; tetPti <= nTets; ++tetPti)
             {
                 const tetIndices tetIs(celli, facei, tetPti);
-                const barycentric bk = tetIs.tet(mesh_).pointToBarycentric(x);
+                const triFace t(tetIs.faceTriIs(mesh_));
+                const barycentric bk =
+                    toBarycentric(C, pts[t[0]], pts[t[1]], pts[t[2]], x);
                 const scalar m = cmptMin(bk);
                 if (m > mBest)
                 {
                     mBest = m;
                     b = bk;
                     best = tetIs;
+                    tri = t;
                 }
             }
             if (pass == 1 && mBest >= 0)
@@ -133,6 +172,8 @@ Foam::label Foam::particleInterpolation::setPositions
     }
     const label* cell = voidFractionModel::cells(p);
     const vector* x = p.x();
+    const vectorField& C = mesh_.cellCentres();
+    const pointField& pts = mesh_.points();
     for (label i = 0; i < n; ++i)
     {
         cell_[i] = cell[i];
@@ -146,18 +187,23 @@ Foam::label Foam::particleInterpolation::setPositions
         // The last tetrahedron if it still holds the point
         if (isTetOf(tetFace[i], tetPt[i], cell[i]))
         {
-            const tetIndices tetIs(cell[i], tetFace[i], tetPt[i]);
-            const barycentric b = tetIs.tet(mesh_).pointToBarycentric(x[i]);
+            const triFace t
+            (
+                tetIndices(cell[i], tetFace[i], tetPt[i]).faceTriIs(mesh_)
+            );
+            const barycentric b = toBarycentric
+            (
+                C[cell[i]], pts[t[0]], pts[t[1]], pts[t[2]], x[i]
+            );
             if (cmptMin(b) >= 0)
             {
-                tri_[i] = tetIs.faceTriIs(mesh_);
+                tri_[i] = t;
                 coordinates_[i] = b;
                 continue;
             }
         }
         tetIndices tetIs;
-        findTet(x[i], cell[i], tetIs, coordinates_[i]);
-        tri_[i] = tetIs.faceTriIs(mesh_);
+        findTet(x[i], cell[i], tetIs, tri_[i], coordinates_[i]);
         tetFace[i] = tetIs.face();
         tetPt[i] = tetIs.tetPt();
     }

@@ -83,12 +83,13 @@ class particleInterpolation
     List<barycentric> coordinates_;
     label nOutside_;
 
-    //- Tetrahedron of x in celli and the coordinates of x
+    //- Tetrahedron of x in celli, its face points and the coordinates of x
     void findTet
     (
         const point& x,
         const label celli,
         tetIndices& tet,
+        triFace& tri,
         barycentric& b
     ) const;
 
