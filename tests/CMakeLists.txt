@@ -3,6 +3,7 @@
 #   - every GoogleTest executable in platforms/$WM_OPTIONS/tests
 #   - every tutorial, run cut short by tutorials/Alltest -case <name>
 #   - every script tests/scripts/*Test (setup, case-level bad input)
+#   - validation.seedHopper.test (tests/validation/seedHopperTest)
 cmake_minimum_required(VERSION 3.16)
 project(dpmFoamTests NONE)
 enable_testing()
@@ -85,3 +86,9 @@ foreach(dir ${parallelDirs})
         set_tests_properties(parallel.${name} PROPERTIES TIMEOUT 1200)
     endif()
 endforeach()
+
+# The machinery of the seed-hopper study (validation/Allrun seedHopper
+# -test): interrupted and continued runs, replicate seeds, post-processing
+add_test(NAME validation.seedHopper.test
+    COMMAND "${DPMFOAM_DIR}/tests/validation/seedHopperTest")
+set_tests_properties(validation.seedHopper.test PROPERTIES TIMEOUT 1200)

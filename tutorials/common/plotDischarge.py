@@ -27,21 +27,25 @@ import matplotlib.pyplot as plt
 
 
 def read_discharge(case):
-    files = sorted(glob.glob(os.path.join(case, "postProcessing", "discharge",
-                                          "*", "discharge.dat")))
+    """The discharge record, one file per start of the run
+    (postProcessing/discharge/<start time>/): a run continued from a
+    checkpoint supersedes the rows of the earlier parts after its start."""
+    files = glob.glob(os.path.join(case, "postProcessing", "discharge",
+                                   "*", "discharge.dat"))
     if not files:
         sys.exit("plotDischarge.py: no postProcessing/discharge/*/discharge.dat")
+    files.sort(key=lambda f: float(f.split(os.sep)[-2]))
     header, rows = None, []
     for f in files:
+        start = float(f.split(os.sep)[-2])
+        rows = [r for r in rows if r[0] <= start]
         with open(f) as fh:
             for line in fh:
                 if line.startswith("#"):
                     header = line[1:].split()
                 elif line.strip():
                     rows.append([float(v) for v in line.split()])
-    data = np.array(rows)
-    order = np.argsort(data[:, 0], kind="stable")
-    return header, data[order]
+    return header, np.array(rows)
 
 
 def bulk_density(case, open_time, d, rho_s):
