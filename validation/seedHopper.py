@@ -39,6 +39,7 @@ import math
 import os
 import re
 import sys
+import warnings
 
 import numpy as np
 import matplotlib
@@ -354,6 +355,8 @@ def gatherConfig(config, runs, lines):
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
+    # Means over empty rings or slabs (a bed that does not reach them)
+    warnings.filterwarnings("ignore", category=RuntimeWarning)
     out = sys.argv[1]
     configs = {}
     lines = ["seedHopper.py: %s" % os.path.abspath(out)]
