@@ -6,8 +6,9 @@ Description
     What a contact carries from one DEM step to the next, particle-particle
     and particle-wall alike: the tangential spring xi [m] (tangentialSpring),
     the normal state (newContact: the bodies were apart at the last step;
-    firstStepDone: the contact's first step is done and the second owes the
-    normal velocity correction dv [m/s]; inContact; see contactLaw).
+    firstStepDone: the contact's first step is done and has set the second
+    step's normal force, kept as the normal velocity change dv [m/s] it
+    gives in a step; inContact; see contactLaw).
     Histories are kept by the cloud, keyed by the particles' global ids
     (and wall and feature for walls).
 \*---------------------------------------------------------------------------*/
@@ -28,7 +29,7 @@ struct contactHistory
 
     //- Tangential spring [m]
     vector xi = Zero;
-    //- Normal velocity correction owed to the second step [m/s]
+    //- Normal velocity change of the second step's force [m/s]
     scalar dv = 0;
     //- Normal state
     label state = newContact;

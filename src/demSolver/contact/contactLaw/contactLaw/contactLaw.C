@@ -36,16 +36,24 @@ void Foam::dem::contactLaw::firstStep
     const contactGeometry& g,
     contactHistory& h,
     const scalar J,
+    const scalar J2,
     const scalar eps,
+    const scalar eta,
     const scalar dt,
     const scalar kt,
     const scalar etaT,
     normalResult& r
 )
 {
+    // The position correction m eps/dt is returned by the second step,
+    // which also takes off the dashpot's response to the half of it that
+    // the third step's predicted velocity carries
+    const scalar m = g.mEff, dv = eps/dt;
+    const scalar f = max((J + m*dv)/dt, scalar(0));
+    const scalar f2 = J2/dt - (m/dt + 0.5*eta)*dv;
     h.state = contactHistory::firstStepDone;
-    h.dv = eps/dt;
-    r = {max((J + g.mEff*h.dv)/dt, scalar(0)), max(J/dt, scalar(0)), kt, etaT};
+    h.dv = max(f2, scalar(0))*dt/m;
+    r = {f, f, kt, etaT};
 }
 
 
@@ -63,13 +71,15 @@ void Foam::dem::contactLaw::otherStep
     normalResult& r
 )
 {
-    const scalar m = g.mEff, hs = 0.5*dt;
-    scalar v = g.vn, fc = 0;
+    const scalar m = g.mEff, hs = 0.5*dt, v = g.vn;
     if (h.state == contactHistory::firstStepDone)
     {
-        v += 1.5*h.dv;
-        fc = -m*h.dv/dt;
+        // The second step: the force the first step set
+        const scalar f = m*h.dv/dt;
+        h.state = contactHistory::inContact;
         h.dv = 0;
+        r = {f, f, kt, etaT};
+        return;
     }
     h.state = contactHistory::inContact;
     const scalar fu = fe + eta*v;
@@ -98,5 +108,10 @@ void Foam::dem::contactLaw::otherStep
         }
         f = clippedLinearImpulse(fu, rate, lo, hi, dt);
     }
-    r = {max(f + fc, scalar(0)), max(f, scalar(0)), kt, etaT};
+    else
+    {
+        f = ordinaryForce(fu, v, ke, eta, m, dt);
+    }
+    f = max(f, scalar(0));
+    r = {f, f, kt, etaT};
 }

@@ -16,26 +16,37 @@ Description
     tangential spring and the rolling torque: a sliding contact transmits
     exactly mu times its normal impulse (Walton's sliding relations; the
     position correction of a contact's first two steps below, a pair of
-    opposite impulses, is left out of the limit). The
-    normal damping is derived from the pair's restitution in prepare() for
-    this clipped force, so that every contact rebounds with the requested
-    e whatever the effective mass.
+    opposite impulses, cancels in that sum). The normal damping is derived
+    from the pair's restitution in prepare() for this clipped force, so
+    that every contact rebounds with the requested e whatever the
+    effective mass.
 
     Integration over a step (h = dt/2; the force of step n acts on
     velocity Verlet's interval [t_n - h, t_n + h]). An ordinary step (in
     contact at the last step, the force above half its elastic part) takes
-    the law's force at the current overlap and predicted velocity, as
-    velocity Verlet does. The others, a few per contact:
+    the law's force fu = f_e + eta v at the current overlap and predicted
+    velocity v, as velocity Verlet does, with the dashpot corrected to
+    second order in dt (ordinaryForce): the prediction lags the velocity
+    at the step's centre by dt^2 j/2, and the mean of the force over the
+    interval exceeds its value at the centre by dt^2 eta j/24; with the
+    jerk of the spring's force, j = -k_e v/m* (k_e the elastic stiffness),
+    the force is f_e + eta v (1 - 13/24 k_e dt^2/m*), a dashpot 1.3 % weaker
+    at 20 steps per linear collision time. The jerk of the contact's own
+    dashpot is left out: it would take the contact's force as the bodies'
+    acceleration and so stiffen a contact that carries a steady load (a
+    resting bed) by 13/24 (eta dt/m*)^2, 8 % for e = 0.1 at
+    collisionTimeRatio 20. The others, a few per contact:
     - The first step of a contact (new, approaching, overlap delta
       < 1.5 v dt: it began at sigma = delta/v before the step's centre)
       gives the impulse of the two-body solution from the onset to
       t_n + h, plus m* eps/dt, eps the overlap the bodies gained in
       [t_n - sigma, t_n] without force (the excess of v sigma over the
-      two-body overlap); the second step returns m* eps/dt and its dashpot
-      takes the velocity corrected by 3/2 eps/dt (the predicted velocity
-      carries half a step of the first step's correction). Onset and
-      position are then those of the two-body solution, whatever the phase
-      of the onset within the step.
+      two-body overlap). It sets the second step's force (kept in the
+      history's dv as the velocity change it gives): the two-body impulse
+      over [t_n + h, t_n + 3h], less m* eps/dt, and less eta eps/(2 dt),
+      the dashpot's response to the half of eps/dt that the third step's
+      predicted velocity carries. Onset and position are then those of the
+      two-body solution, whatever the phase of the onset within the step.
     - A step in which the force reaches zero (the end of a contact) takes
       the mean over the step of the force linearised in time, cut at zero
       and where q = f_e/eta + v (linearised) vanishes; when the bodies will
@@ -70,9 +81,8 @@ struct normalResult
 {
     //- Normal force of the step [N], >= 0 (repulsive)
     scalar fn;
-    //- fn less the first step's position correction (a pair of opposite
-    //- impulses in a contact's first two steps): the force of the Coulomb
-    //- limit and of the rolling torque [N]
+    //- Force of the Coulomb limit and of the rolling torque [N]: both
+    //- laws set fn (see the Coulomb convention above)
     scalar fnLimit;
     //- Tangential stiffness [N/m]
     scalar kt;
@@ -125,14 +135,36 @@ protected:
          && g.vn > 0 && g.delta < 1.5*g.vn*dt;
     }
 
-    //- The first step's force from the two-body impulse J [N s] from the
-    //- onset to the step's end and the overlap excess eps [m]
+    //- Force of an ordinary step from the force fu [N] at the current
+    //- overlap and predicted velocity v [m/s], the elastic stiffness ke
+    //- [N/m] and the damping eta [kg/s]: the dashpot corrected to second
+    //- order in dt for the spring's jerk (see the class description); fu
+    //- itself when undamped
+    static inline scalar ordinaryForce
+    (
+        const scalar fu,
+        const scalar v,
+        const scalar ke,
+        const scalar eta,
+        const scalar m,
+        const scalar dt
+    )
+    {
+        return fu - (13.0/24.0)*dt*dt*(ke*eta*v)/m;
+    }
+
+    //- The first step's force from the two-body impulses J from the
+    //- onset to the step's end and J2 over the second step's interval
+    //- [N s], the overlap excess eps [m] and the damping eta [kg/s];
+    //- sets the second step's force
     static void firstStep
     (
         const contactGeometry& g,
         contactHistory& h,
         const scalar J,
+        const scalar J2,
         const scalar eps,
+        const scalar eta,
         const scalar dt,
         const scalar kt,
         const scalar etaT,

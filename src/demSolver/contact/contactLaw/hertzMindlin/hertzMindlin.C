@@ -158,9 +158,30 @@ void Foam::dem::hertzMindlin::otherHertzStep
         return max(x - (tx - t)*speed(x), scalar(0));
     };
     const scalar sigma = g.delta/v;
-    const scalar J = m*(v - speed(overlapAt(sigma + 0.5*dt)));
     const scalar eps = g.delta - overlapAt(sigma);
-    firstStep(g, h, J, eps, dt, kt, etaT, r);
+    // The second step's interval, [sigma + dt/2, sigma + 3dt/2] after the
+    // onset: four RK4 steps of the two-body motion from the first step's
+    // end (far enough from the onset for x^1/4 to be smooth)
+    scalar x = overlapAt(sigma + 0.5*dt), u = speed(x);
+    const scalar u1 = u;
+    auto acc = [&](const scalar y, const scalar w)
+    {
+        const scalar q = std::sqrt(std::sqrt(max(y, scalar(0))));
+        return -max(K*y*q*q + C*q*w, scalar(0))/m;
+    };
+    const scalar H = 0.25*dt;
+    for (label k = 0; k < 4; ++k)
+    {
+        const scalar a1 = acc(x, u);
+        const scalar a2 = acc(x + 0.5*H*u, u + 0.5*H*a1);
+        const scalar a3 = acc(x + 0.5*H*(u + 0.5*H*a1), u + 0.5*H*a2);
+        const scalar a4 = acc(x + H*(u + 0.5*H*a2), u + H*a3);
+        x += H*(u + H/6*(a1 + a2 + a3));
+        u += H/6*(a1 + 2*a2 + 2*a3 + a4);
+    }
+    // Damping at the overlap where the third step's interval begins
+    const scalar eta3 = C*std::sqrt(std::sqrt(x));
+    firstStep(g, h, m*(v - u1), m*(u1 - u), eps, eta3, dt, kt, etaT, r);
 }
 
 

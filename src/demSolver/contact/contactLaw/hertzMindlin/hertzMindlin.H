@@ -116,7 +116,9 @@ public:
         const scalar fu = fe + cn*g.vn;
         if (ordinaryStep(h, fu, fe))
         {
-            r = {fu, fu, 8*c.Gstar*std::sqrt(g.rEff*g.delta), c.etaTRatio*cn};
+            const scalar f =
+                ordinaryForce(fu, g.vn, 1.5*K*sd, cn, g.mEff, dt);
+            r = {f, f, 8*c.Gstar*std::sqrt(g.rEff*g.delta), c.etaTRatio*cn};
             return;
         }
         otherHertzStep(g, c, K, C, h, dt, r);

@@ -136,11 +136,17 @@ void Foam::dem::linearSpringDashpot::otherLinearStep
     const scalar v = g.vn, m = g.mEff;
     const scalar gamma = 0.5*etaN/m, w0 = std::sqrt(c.kn/m);
     const scalar sigma = g.delta/v;
-    scalar d, u;
-    onsetMotion(gamma, w0, sigma + 0.5*dt, d, u);
-    const scalar J = m*v*(1 - u);
+    // Speeds at the first step's end and the second's, overlap at the
+    // first step's centre (per unit impact speed)
+    scalar d, u, u1, u2;
+    onsetMotion(gamma, w0, sigma + 0.5*dt, d, u1);
+    onsetMotion(gamma, w0, sigma + 1.5*dt, d, u2);
     onsetMotion(gamma, w0, sigma, d, u);
-    firstStep(g, h, J, g.delta - v*d, dt, c.kt, etaT, r);
+    firstStep
+    (
+        g, h, m*v*(1 - u1), m*v*(u1 - u2), g.delta - v*d, etaN, dt, c.kt,
+        etaT, r
+    );
 }
 
 

@@ -126,7 +126,8 @@ public:
         const scalar fu = fe + etaN*g.vn;
         if (ordinaryStep(h, fu, fe))
         {
-            r = {fu, fu, c.kt, c.etaTRatio*etaN};
+            const scalar f = ordinaryForce(fu, g.vn, c.kn, etaN, g.mEff, dt);
+            r = {f, f, c.kt, c.etaTRatio*etaN};
             return;
         }
         otherLinearStep(g, c, h, dt, r);
