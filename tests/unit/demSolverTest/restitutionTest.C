@@ -148,13 +148,16 @@ TEST_P(restitution, phaseSwept)
     const bool linear = c.law == "linearSpringDashpot";
     for (const double ratio : {20.0, 50.0})
     {
-        // Worst relative errors of e over the phases: 0.5 % at ratio 50;
-        // at ratio 20 0.5 % for e >= 0.75 and 2.5 % below, where the
-        // predicted-velocity dashpot's bias (second order in dt/t_c, the
-        // same for every phase) dominates. Linear law's overlap duration:
-        // 1 % at ratio 50, 3 % at ratio 20 (e = 0.1: 5 steps in contact)
-        const double eTol = (ratio > 20 || c.e >= 0.75) ? 0.005 : 0.025;
-        const double tTol = ratio > 20 ? 0.01 : 0.03;
+        // Worst relative errors of e over the phases (both laws): for
+        // e >= 0.3 0.1 % at ratio 50 and 0.25 % at ratio 20; for e = 0.1
+        // (a contact of a few steps, the force of its first ones changing
+        // most within a step) 0.5 % at ratio 50 and 1.5 % at ratio 20.
+        // Linear law's overlap duration: 0.5 %, but 3 % for e = 0.1 at
+        // ratio 20
+        const bool low = c.e < 0.3;
+        const double eTol =
+            ratio > 20 ? (low ? 0.005 : 0.001) : (low ? 0.015 : 0.0025);
+        const double tTol = (ratio > 20 || !low) ? 0.005 : 0.03;
         for (int k = 0; k < 4; ++k)
         {
             const body& b = geometries[k];
