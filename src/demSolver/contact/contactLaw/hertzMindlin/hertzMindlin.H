@@ -29,7 +29,9 @@ Description
     x^{5/4} - \frac{2}{5}\frac{K}{m^* v} x^{5/2} \f$ (exact for the
     dashpot, first order for the spring), and the time
     \f$ t(x) = \int_0^x dx'/u \f$ (two-point Gauss) inverted by one
-    Newton step.
+    Newton step. The second step's force (set in the first) takes the
+    two-body motion over its interval from the first step's end by four
+    RK4 steps.
 
     The time-step collision time is the undamped Hertz contact time at the
     impact velocity v [m/s]:

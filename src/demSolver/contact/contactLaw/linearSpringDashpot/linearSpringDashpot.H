@@ -30,9 +30,10 @@ Description
     \f$ 2\zeta\sqrt{k_n} \f$, so that \f$ \eta_n \f$ is its product
     with \f$ \sqrt{m^*} \f$.
 
-    The first step of a contact uses the closed-form two-body solution
-    from the onset, \f$ \delta = v_0 e^{-\gamma s} \sin(\omega s)/\omega
-    \f$, \f$ \gamma = \eta_n/2m^* \f$ (see contactLaw).
+    The first step of a contact, and the second step's force that it
+    sets, use the closed-form two-body solution from the onset,
+    \f$ \delta = v_0 e^{-\gamma s} \sin(\omega s)/\omega \f$,
+    \f$ \gamma = \eta_n/2m^* \f$ (see contactLaw).
 
     Materials need kn [N/m] (and optionally kt or ktRatio).
 
