@@ -263,9 +263,21 @@ Foam::label Foam::dem::demCloud::addParticle
 
 void Foam::dem::demCloud::removeParticle(const label i)
 {
-    listValid_ = false;
-    if (particles_.size() != particles_.nOwned()) particles_.clearGhosts();
+    // Serial, with valid lists: they follow the removal (no rebuild)
+    const label n = particles_.nOwned();
+    const bool keep =
+        listValid_
+     && !parallel()
+     && particles_.size() == n
+     && search_.nParticles() == n
+     && label(wallStart_.size()) == n + 1;
+    if (!keep)
+    {
+        listValid_ = false;
+        if (particles_.size() != n) particles_.clearGhosts();
+    }
     particles_.remove(i);
+    if (keep) removeFromLists(i, n - 1);
 }
 
 

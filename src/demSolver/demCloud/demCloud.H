@@ -266,6 +266,16 @@ private:
         void computeForces();
         void pairForces();
         void wallForces();
+        //- The pair and wall loops for the law type Law (its evaluate
+        //- inlined); Law = contactLaw: any law, by its virtual functions
+        template<class Law>
+        void pairForcesT(const Law& law);
+        template<class Law>
+        void wallForcesT(const Law& law);
+        //- Keep the lists valid through the removal of particle i (the
+        //- last particle, index last, took its place): its pairs, wall
+        //- candidates and wall histories are dropped, the last one's moved
+        void removeFromLists(const label i, const label last);
         void readForces();
         //- Sum the non-contact forces into Su and Sp
         void computeParticleForces();

@@ -1,12 +1,98 @@
 #include "demCloud.H"
 #include "tangentialSpring.H"
+#include "linearSpringDashpot.H"
+#include "hertzMindlin.H"
 #include "PstreamReduceOps.H"
 #include <algorithm>
 #include <ctime>
 #include <chrono>
+#include <typeinfo>
 
 namespace
 {
+//- A law's evaluate and elasticEnergy called for its exact type (inlined,
+//- no virtual call); for the base class contactLaw, the virtual functions
+template<class Law>
+struct lawCall
+{
+    static void evaluate
+    (
+        const Law& law,
+        const Foam::dem::contactGeometry& g,
+        const Foam::dem::pairCoeffs& c,
+        Foam::dem::contactHistory& h,
+        const Foam::scalar dt,
+        Foam::dem::normalResult& r
+    )
+    {
+        law.Law::evaluate(g, c, h, dt, r);
+    }
+
+    static Foam::scalar elasticEnergy
+    (
+        const Law& law,
+        const Foam::scalar delta,
+        const Foam::scalar rEff,
+        const Foam::dem::pairCoeffs& c
+    )
+    {
+        return law.Law::elasticEnergy(delta, rEff, c);
+    }
+};
+
+template<>
+struct lawCall<Foam::dem::contactLaw>
+{
+    static void evaluate
+    (
+        const Foam::dem::contactLaw& law,
+        const Foam::dem::contactGeometry& g,
+        const Foam::dem::pairCoeffs& c,
+        Foam::dem::contactHistory& h,
+        const Foam::scalar dt,
+        Foam::dem::normalResult& r
+    )
+    {
+        law.evaluate(g, c, h, dt, r);
+    }
+
+    static Foam::scalar elasticEnergy
+    (
+        const Foam::dem::contactLaw& law,
+        const Foam::scalar delta,
+        const Foam::scalar rEff,
+        const Foam::dem::pairCoeffs& c
+    )
+    {
+        return law.elasticEnergy(delta, rEff, c);
+    }
+};
+
+//- Remove slot i of a compressed row list (start: offsets, one more than
+//- slots) as particleStore::remove does: the last slot's entries take it
+template<class T>
+void removeSlot
+(
+    std::vector<Foam::label>& start,
+    std::vector<T>& v,
+    const Foam::label i
+)
+{
+    const Foam::label last = Foam::label(start.size()) - 2;
+    const std::vector<T> moved(v.begin() + start[last], v.end());
+    v.resize(start[last]);
+    start.pop_back();
+    if (i == last) return;
+    const Foam::label s0 = start[i], s1 = start[i + 1];
+    v.erase(v.begin() + s0, v.begin() + s1);
+    v.insert(v.begin() + s0, moved.begin(), moved.end());
+    const Foam::label shift = Foam::label(moved.size()) - (s1 - s0);
+    for (Foam::label s = i + 1; s < Foam::label(start.size()); ++s)
+    {
+        start[s] += shift;
+    }
+}
+
 //- CPU seconds of the calling thread
 double threadCpu()
 {
@@ -94,6 +180,29 @@ void Foam::dem::demCloud::rebuildLists()
     displacementBound_ = 0;
     listValid_ = true;
     if (profile_) cpu_.lists += threadCpu() - cpu0;
+}
+
+
+void Foam::dem::demCloud::removeFromLists(const label i, const label last)
+{
+    search_.removeParticle
+    (
+        i,
+        last,
+        [this](const label from, const label to)
+        {
+            pairHist_[to] = pairHist_[from];
+            savedId_[2*to] = savedId_[2*from];
+            savedId_[2*to + 1] = savedId_[2*from + 1];
+        }
+    );
+    pairHist_.resize(search_.nPairs());
+    savedId_.resize(2*search_.nPairs());
+    removeSlot(wallStart_, wallCand_, i);
+    if (label(wallHistStart_.size()) == last + 2)
+    {
+        removeSlot(wallHistStart_, wallHist_, i);
+    }
 }
 
 
@@ -298,72 +407,153 @@ void Foam::dem::demCloud::computeForces()
 
 void Foam::dem::demCloud::pairForces()
 {
+    const contactLaw& law = law_();
+    if (typeid(law) == typeid(linearSpringDashpot))
+    {
+        pairForcesT(static_cast<const linearSpringDashpot&>(law));
+    }
+    else if (typeid(law) == typeid(hertzMindlin))
+    {
+        pairForcesT(static_cast<const hertzMindlin&>(law));
+    }
+    else
+    {
+        pairForcesT(law);
+    }
+}
+
+
+template<class Law>
+void Foam::dem::demCloud::pairForcesT(const Law& law)
+{
     particleStore& p = particles_;
-    const vector* x = p.x();
-    const vector* U = p.U();
-    const vector* w = p.omega();
-    const scalar* d = p.d();
-    const scalar* m = p.m();
-    const label* ph = p.phase();
-    vector* f = p.f();
-    vector* t = p.t();
-    const label* pr = search_.pairs();
+    const vector* const __restrict__ x = p.x();
+    const vector* const __restrict__ U = p.U();
+    const vector* const __restrict__ w = p.omega();
+    const scalar* const __restrict__ d = p.d();
+    const scalar* const __restrict__ m = p.m();
+    const label* const __restrict__ ph = p.phase();
+    vector* const __restrict__ f = p.f();
+    vector* const __restrict__ t = p.t();
+    const label* const __restrict__ pr = search_.pairs();
+    contactHistory* const __restrict__ hist = pairHist_.data();
     const label nPairs = search_.nPairs();
     const bool rolling = !rolling_->inactive();
-    const contactLaw& law = law_();
+    const bool energy = trackEnergy_;
+    const scalar dt = dt_;
+    const pairCoeffs* const coeffs = &materials_.pair(0, 0);
+    const label nMat = materials_.nMaterials();
+    scalar maxRatio = maxOverlapRatio_;
+    scalar elastic = elasticEnergy_;
 
+    // The pairs come in runs of one first particle (the list is built
+    // particle by particle): its state is loaded and its force and torque
+    // summed in registers once per run, in the same order as pair by pair
+    label i = -1;
+    vector xi(Zero), Ui(Zero), wi(Zero), fi(Zero), ti(Zero);
+    scalar ri = 0, di = 0, mi = 0;
+    const pairCoeffs* ci = coeffs;
     contactGeometry g;
     normalResult nr;
     for (label k = 0; k < nPairs; ++k)
     {
-        const label i = pr[2*k], j = pr[2*k + 1];
-        const vector dx = x[j] - x[i];
-        const scalar ri = 0.5*d[i], rj = 0.5*d[j];
+        const label j = pr[2*k + 1];
+        if (pr[2*k] != i)
+        {
+            if (i >= 0)
+            {
+                f[i] = fi;
+                t[i] = ti;
+            }
+            i = pr[2*k];
+            xi = x[i];
+            Ui = U[i];
+            wi = w[i];
+            di = d[i];
+            ri = 0.5*di;
+            mi = m[i];
+            ci = coeffs + ph[i]*nMat;
+            fi = f[i];
+            ti = t[i];
+        }
+        const vector dx = x[j] - xi;
+        const scalar rj = 0.5*d[j];
         const scalar dist2 = magSqr(dx);
         if (dist2 >= sqr(ri + rj))
         {
-            if (pairHist_[k].active()) pairHist_[k] = contactHistory();
+            if (hist[k].active()) hist[k] = contactHistory();
             continue;
         }
         const scalar dist = std::sqrt(dist2);
         g.setPair
         (
-            x[i], U[i], w[i], ri, m[i], x[j], U[j], w[j], rj, m[j],
-            dx/dist, dist
+            xi, Ui, wi, ri, mi, x[j], U[j], w[j], rj, m[j], dx/dist, dist
         );
-        const pairCoeffs& c = materials_.pair(ph[i], ph[j]);
-        contactHistory& hist = pairHist_[k];
-        law.evaluate(g, c, hist, dt_, nr);
+        const pairCoeffs& c = ci[ph[j]];
+        contactHistory& h = hist[k];
+        lawCall<Law>::evaluate(law, g, c, h, dt, nr);
         const vector ft = tangentialSpring::force
         (
-            hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt_
+            h.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt
         );
         const vector F = ft - nr.fn*g.n;
         const vector nxft = g.n ^ ft;
-        vector ti = g.armI*nxft;
-        vector tj = g.armJ*nxft;
+        vector tI = g.armI*nxft;
+        vector tJ = g.armJ*nxft;
         if (rolling)
         {
             const vector tr = rolling_->torque(g, nr.fnLimit, c);
-            ti += tr;
-            tj -= tr;
+            tI += tr;
+            tJ -= tr;
         }
-        f[i] += F;
+        fi += F;
         f[j] -= F;
-        t[i] += ti;
-        t[j] += tj;
-        maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/min(d[i], d[j]));
-        if (trackEnergy_)
+        ti += tI;
+        t[j] += tJ;
+        // The division only where the ratio may be a new maximum (the
+        // margin covers the product's rounding): the same maximum
+        const scalar dMin = min(di, d[j]);
+        if (g.delta > maxRatio*dMin*(1 - 1e-12))
         {
-            elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+            maxRatio = max(maxRatio, g.delta/dMin);
+        }
+        if (energy)
+        {
+            elastic += lawCall<Law>::elasticEnergy(law, g.delta, g.rEff, c);
         }
     }
+    if (i >= 0)
+    {
+        f[i] = fi;
+        t[i] = ti;
+    }
+    maxOverlapRatio_ = maxRatio;
+    elasticEnergy_ = elastic;
 }
 
 
 void Foam::dem::demCloud::wallForces()
 {
     if (walls_.empty()) return;
+    const contactLaw& law = law_();
+    if (typeid(law) == typeid(linearSpringDashpot))
+    {
+        wallForcesT(static_cast<const linearSpringDashpot&>(law));
+    }
+    else if (typeid(law) == typeid(hertzMindlin))
+    {
+        wallForcesT(static_cast<const hertzMindlin&>(law));
+    }
+    else
+    {
+        wallForcesT(law);
+    }
+}
+
+
+template<class Law>
+void Foam::dem::demCloud::wallForcesT(const Law& law)
+{
     particleStore& p = particles_;
     const vector* x = p.x();
     const vector* U = p.U();
@@ -375,8 +565,10 @@ void Foam::dem::demCloud::wallForces()
     vector* f = p.f();
     vector* t = p.t();
     const bool rolling = !rolling_->inactive();
-    const contactLaw& law = law_();
     const label n = p.nOwned();
+    const scalar dt = dt_;
+    scalar maxRatio = maxOverlapRatio_;
+    scalar elastic = elasticEnergy_;
 
     wallHistNew_.clear();
     wallHistStartNew_.resize(n + 1);
@@ -449,10 +641,10 @@ void Foam::dem::demCloud::wallForces()
                     }
                 }
 
-                law.evaluate(g, c, hist, dt_, nr);
+                lawCall<Law>::evaluate(law, g, c, hist, dt, nr);
                 const vector ft = tangentialSpring::force
                 (
-                    hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt_
+                    hist.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt
                 );
                 f[i] += ft - nr.fn*g.n;
                 t[i] += g.armI*(g.n ^ ft);
@@ -460,14 +652,17 @@ void Foam::dem::demCloud::wallForces()
                 {
                     t[i] += rolling_->torque(g, nr.fnLimit, c);
                 }
-                maxOverlapRatio_ = max(maxOverlapRatio_, g.delta/d[i]);
+                maxRatio = max(maxRatio, g.delta/d[i]);
                 if (trackEnergy_)
                 {
-                    elasticEnergy_ += law.elasticEnergy(g.delta, g.rEff, c);
+                    elastic +=
+                        lawCall<Law>::elasticEnergy(law, g.delta, g.rEff, c);
                 }
             }
         }
     }
+    maxOverlapRatio_ = maxRatio;
+    elasticEnergy_ = elastic;
     wallHistStartNew_[n] = label(wallHistNew_.size());
     wallHist_.swap(wallHistNew_);
     wallHistStart_.swap(wallHistStartNew_);

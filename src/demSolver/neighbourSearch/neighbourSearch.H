@@ -101,6 +101,34 @@ public:
     //- global id (both processors then evaluate it alike)
     void orientGhostPairs(const particleStore& p);
 
+    //- Remove particle i from the list as particleStore::remove removes
+    //- it (particle last takes index i): its pairs are dropped, the
+    //- others compacted in order, move(from, to) called for each pair
+    //- that changes index (to keep data aligned with the pairs)
+    template<class MovePair>
+    void removeParticle(const label i, const label last, MovePair move)
+    {
+        const label n = nPairs();
+        label q = 0;
+        for (label k = 0; k < n; ++k)
+        {
+            const label a = pairs_[2*k], b = pairs_[2*k + 1];
+            if (a == i || b == i) continue;
+            pairs_[2*q] = (a == last ? i : a);
+            pairs_[2*q + 1] = (b == last ? i : b);
+            if (q != k) move(k, q);
+            ++q;
+        }
+        pairs_.resize(2*q);
+        x0_[i] = x0_[last];
+        x0_.pop_back();
+        levelOf_[i] = levelOf_[last];
+        levelOf_.pop_back();
+    }
+
+    //- Number of particles of the last build
+    label nParticles() const { return label(x0_.size()); }
+
     //- Order of the owned particles by the cells of the finest level
     labelList localityOrder(const particleStore& p) const;
 
