@@ -8,9 +8,11 @@ Description
     monitors. The cloud owns its functions and calls them in the order
     they were added.
 
-    Adding or removing particles invalidates the neighbour lists, and the
-    next step rebuilds them: functions should act in batches (every few
-    steps or at a time interval), not one particle per step.
+    Adding particles (and removing them in a parallel run) invalidates the
+    neighbour lists, and the next step rebuilds them: functions should act
+    in batches (every few steps or at a time interval), not one particle
+    per step. A removal in a serial run keeps the lists (the particle's
+    pairs and wall candidates are dropped).
 
 SourceFiles
     cloudFunction.H

@@ -356,7 +356,9 @@ public:
             const vector& omega = Zero
         );
 
-        //- Remove particle i (its contact histories go with it)
+        //- Remove particle i (its contact histories go with it); the last
+        //- particle takes index i. Serial runs keep the lists valid, a
+        //- parallel run rebuilds them at the next step
         void removeParticle(const label i);
 
         //- Add a function called around every step (the cloud owns it)
