@@ -266,6 +266,16 @@ private:
         void computeForces();
         void pairForces();
         void wallForces();
+        //- The pair and wall loops for the law type Law (its evaluate
+        //- inlined); Law = contactLaw: any law, by its virtual functions
+        template<class Law>
+        void pairForcesT(const Law& law);
+        template<class Law>
+        void wallForcesT(const Law& law);
+        //- Keep the lists valid through the removal of particle i (the
+        //- last particle, index last, took its place): its pairs, wall
+        //- candidates and wall histories are dropped, the last one's moved
+        void removeFromLists(const label i, const label last);
         void readForces();
         //- Sum the non-contact forces into Su and Sp
         void computeParticleForces();
@@ -346,7 +356,9 @@ public:
             const vector& omega = Zero
         );
 
-        //- Remove particle i (its contact histories go with it)
+        //- Remove particle i (its contact histories go with it); the last
+        //- particle takes index i. Serial runs keep the lists valid, a
+        //- parallel run rebuilds them at the next step
         void removeParticle(const label i);
 
         //- Add a function called around every step (the cloud owns it)
