@@ -291,7 +291,9 @@ bool Foam::dem::demCloud::needsRebuild()
     {
         const auto t0 = std::chrono::steady_clock::now();
         Foam::reduce(rebuild, orOp<bool>());
+        const auto t1 = std::chrono::steady_clock::now();
         if (!rebuild) refreshGhosts();
+        reduceTime_ += std::chrono::duration<double>(t1 - t0).count();
         commTime_ += std::chrono::duration<double>
         (
             std::chrono::steady_clock::now() - t0

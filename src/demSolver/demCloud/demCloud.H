@@ -252,6 +252,9 @@ private:
         //- Wall-clock seconds in ghost refresh, migration and ghost
         //- exchange (reductions included)
         double commTime_ = 0;
+        //- Of commTime_, the rebuild flag's reductions (the wait for the
+        //- slowest processor included)
+        double reduceTime_ = 0;
         //- Message buffers of the ghost refresh (kept: no allocation per
         //- step)
         std::vector<std::vector<char>> refreshOut_;
@@ -458,6 +461,10 @@ public:
         //- Wall-clock seconds this processor spent communicating (ghost
         //- refresh, migration, ghost exchange, the rebuild reduction)
         double commTime() const { return commTime_; }
+
+        //- Of commTime, the rebuild flag's reductions: mostly the wait
+        //- for the slowest processor (load imbalance, not message cost)
+        double reduceTime() const { return reduceTime_; }
 
         //- Owned particles copied to each processor as ghosts
         const std::vector<std::vector<label>>& ghostSend() const

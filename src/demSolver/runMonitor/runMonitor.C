@@ -79,7 +79,10 @@ void Foam::dem::runMonitor::report(Ostream& os, const scalar endTime)
             << (mean > 0 ? nMax/mean : 1) << "), ghosts max " << nGhost
             << ", migrated " << migrated - lastMigrated_
             << ", communication " << returnReduce(cloud_.commTime(), maxOp<scalar>())
-            << " s (largest, since the start)" << endl;
+            << " s (largest, since the start; of it the rebuild flag's"
+            << " reduction, waits for the slowest processor included, "
+            << returnReduce(cloud_.reduceTime(), maxOp<scalar>()) << " s)"
+            << endl;
         lastMigrated_ = migrated;
     }
 
