@@ -395,8 +395,28 @@ void Foam::demCaseFunctions::writeCheckpoint()
 }
 
 
+void Foam::demCaseFunctions::writeRequestedCheckpoint()
+{
+    const word name = cloud_.takeCheckpointRequest();
+    if (name.empty()) return;
+    clockTime clock;
+    const Time& runTime = mesh_.time();
+    const fileName file =
+        runTime.globalPath()/"checkpoints"/(name + "_" + runTime.timeName() + ".h5");
+    ledger_->sync();
+    demCheckpoint::write
+    (
+        file, cloud_, ledger_.get(), demDict_, runTime.value(),
+        runTime.timeIndex(), runTime.timeName()
+    );
+    Info<< "Wrote checkpoint " << file.name() << " (asked for, kept) in "
+        << 1e3*clock.timeIncrement() << " ms" << endl;
+}
+
+
 void Foam::demCaseFunctions::checkpointIfDue()
 {
+    writeRequestedCheckpoint();
     if
     (
         wallInterval_ > 0
@@ -675,6 +695,7 @@ void Foam::demCaseFunctions::write()
     {
         writeCheckpoint();
     }
+    writeRequestedCheckpoint();
     Info<< "Wrote cloud " << cloudName_ << ": "
         << returnReduce(p.nOwned(), sumOp<label>()) << " particles ("
         << returnReduce(nOutside, sumOp<label>())

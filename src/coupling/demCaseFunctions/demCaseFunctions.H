@@ -139,8 +139,14 @@ public:
     //- Write a checkpoint of the current time
     void writeCheckpoint();
 
-    //- Write a checkpoint if the wall-clock interval has passed
+    //- Write a checkpoint if the wall-clock interval has passed, and the
+    //- one a cloud function asked for (writeRequestedCheckpoint)
     void checkpointIfDue();
+
+    //- The checkpoint a cloud function asked for in this fluid step
+    //- (demCloud::requestCheckpoint: a gate's opening, the settled bed),
+    //- as checkpoints/<name>_<time>.h5, never purged
+    void writeRequestedCheckpoint();
 
     //- Remove, as lost, the particles outside the mesh that no outlet
     //- claims (see dem::domainGuard; the guard checks the domain box,

@@ -255,6 +255,8 @@ private:
         //- Of commTime_, the rebuild flag's reductions (the wait for the
         //- slowest processor included)
         double reduceTime_ = 0;
+        //- The name of the checkpoint a function asked for (empty: none)
+        word checkpointRequest_;
         //- Message buffers of the ghost refresh (kept: no allocation per
         //- step)
         std::vector<std::vector<char>> refreshOut_;
@@ -465,6 +467,18 @@ public:
         //- Of commTime, the rebuild flag's reductions: mostly the wait
         //- for the slowest processor (load imbalance, not message cost)
         double reduceTime() const { return reduceTime_; }
+
+        //- A function asks for a checkpoint at the end of this fluid step,
+        //- kept as <name>_<time> (the case writes it: no I/O here)
+        void requestCheckpoint(const word& name) { checkpointRequest_ = name; }
+
+        //- The request, cleared (empty: none)
+        word takeCheckpointRequest()
+        {
+            word n;
+            n.swap(checkpointRequest_);
+            return n;
+        }
 
         //- Owned particles copied to each processor as ghosts
         const std::vector<std::vector<label>>& ghostSend() const

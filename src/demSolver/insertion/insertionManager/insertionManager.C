@@ -4,6 +4,8 @@
 #include "outletModel.H"
 #include "monitorModel.H"
 #include "domainGuard.H"
+#include "wallRelease.H"
+#include "wall.H"
 
 namespace
 {
@@ -75,6 +77,19 @@ Foam::dem::insertionManager::addFunctions
                 demDict.subDict("domain"), cloud.particles(), ledger, outlets
             )
         );
+    }
+    // Walls that go once the bed has settled (a hopper's gate)
+    if (demDict.found("walls"))
+    {
+        const dictionary& wd = demDict.subDict("walls");
+        for (wall& w : cloud.walls())
+        {
+            const dictionary* d = wd.findDict(w.name());
+            if (d && d->found("openWhen"))
+            {
+                cloud.addFunction(new wallRelease(w, d->subDict("openWhen")));
+            }
+        }
     }
     if (const dictionary* g = group(demDict, "monitors"))
     {

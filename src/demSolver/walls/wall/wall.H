@@ -8,7 +8,8 @@ Description
     A wall has a material (a wallMaterials entry, or a phase), may translate
     with a prescribed velocity [m/s], and exists only for
     activeFrom <= t < activeUntil [s]: a hopper's outlet gate is a wall with
-    activeUntil at the opening time. Geometry is queried in the wall's rest
+    activeUntil at the opening time, or with openWhen at the step its bed
+    has settled (wallRelease). Geometry is queried in the wall's rest
     frame: the query point is shifted by the accumulated displacement.
 
     A wall is made of primitives (a plane: one; a triangulated surface:
@@ -24,6 +25,7 @@ Usage
         velocity    | translation velocity [m/s]     | no       | (0 0 0)
         activeFrom  | time the wall appears [s]      | no       | -inf
         activeUntil | time the wall disappears [s]   | no       | +inf
+        openWhen    | disappear once settled (wallRelease) | no | none
     \endtable
 
 SourceFiles
@@ -118,6 +120,9 @@ public:
     }
     scalar activeFrom() const { return activeFrom_; }
     scalar activeUntil() const { return activeUntil_; }
+
+    //- The wall disappears at t (a wallRelease's opening, a restart)
+    void setActiveUntil(const scalar t) { activeUntil_ = t; }
 
     //- Advance the prescribed motion
     void move(const scalar dt) { displacement_ += velocity_*dt; }

@@ -18,7 +18,7 @@ Foam::autoPtr<Foam::dem::wall> Foam::dem::wall::New
             << "Valid types: " << dictionaryConstructorTablePtr_->sortedToc()
             << exit(FatalIOError);
     }
-    wordList known({"type", "material", "velocity", "activeFrom", "activeUntil"});
+    wordList known({"type", "material", "velocity", "activeFrom", "activeUntil", "openWhen"});
     if (wallType == "plane") known.append(wordList({"point", "normal"}));
     if (wallType == "triSurface") known.append(wordList({"file", "binSize", "maxBins"}));
     checkKeywords(dict, known);
