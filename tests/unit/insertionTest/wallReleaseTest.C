@@ -2,10 +2,12 @@
 // dem::wallRelease): it opens at the first check whose kinetic energy per
 // particle is below the threshold, asks for a checkpoint, the bed then
 // drains; its opening survives a restart; activeUntil stays a deadline;
-// an empty hopper is not settled; bad entries are errors
+// an empty hopper is not settled; bad entries are errors. A discharge
+// monitor with startWith the gate starts at its opening
 #include "insertionTestTools.H"
 #include "insertionManager.H"
 #include "wallRelease.H"
+#include "dischargeMonitor.H"
 #include "wall.H"
 #include <vector>
 
@@ -16,7 +18,7 @@ namespace
 {
 
 // A 2 cm square column, its floor the gate at z = 1 cm; an outlet removes
-// what falls below z = 0
+// what falls below z = 0; a discharge monitor started by the gate
 dictionary gateCase(const std::string& gateExtra)
 {
     return demTest::dictFrom
@@ -31,6 +33,8 @@ dictionary gateCase(const std::string& gateExtra)
             " gate { type plane; point (0 0 0.01); normal (0 0 1);"
             "   material steel; " + gateExtra + " } }"
             "outlets { below { type plane; point (0 0 0); normal (0 0 -1); } }"
+            "monitors { discharge { type discharge; fines fines; startWith gate;"
+            "  writeInterval 0.01; } }"
         )
     );
 }
@@ -49,6 +53,15 @@ void addBed(dem::demCloud& cloud)
             Zero, 3e-3, 1
         );
     }
+}
+
+const dem::dischargeMonitor* monitorOf(dem::demCloud& cloud)
+{
+    for (const dem::cloudFunction& f : cloud.functions())
+    {
+        if (auto* m = dynamic_cast<const dem::dischargeMonitor*>(&f)) return m;
+    }
+    return nullptr;
 }
 
 dem::wallRelease* releaseOf(dem::demCloud& cloud)
@@ -93,6 +106,9 @@ TEST(wallRelease, opensWhenSettledThenTheBedDrains)
     ASSERT_NE(rel, nullptr);
     EXPECT_EQ(rel->name(), "gateOpenWhen");
     const label n0 = cloud.particles().nOwned();
+    const dem::dischargeMonitor* mon = monitorOf(cloud);
+    ASSERT_NE(mon, nullptr);
+    const scalar bedMass = n0*sphereMass(2500, 3e-3);
 
     // Kinetic energy per particle at every check before the opening
     scalar lastCheckE = -1;
@@ -113,9 +129,13 @@ TEST(wallRelease, opensWhenSettledThenTheBedDrains)
                 lastCheckE = e;
             }
             EXPECT_TRUE(cloud.takeCheckpointRequest().empty());
+            EXPECT_FALSE(mon->started());
         }
         else
         {
+            // The monitor starts with the gate, the whole bed its packing
+            EXPECT_TRUE(mon->started());
+            EXPECT_NEAR(mon->initialMass(), bedMass, 1e-12*bedMass);
             // The opening: at a check, below the threshold, at this step
             EXPECT_TRUE(check);
             EXPECT_LT(e, threshold);
@@ -234,5 +254,43 @@ TEST(wallRelease, badEntriesAreErrors)
                 );
             }
         ) << bad;
+    }
+}
+
+
+TEST(wallRelease, monitorStartWithNamesAWall)
+{
+    for
+    (
+        const std::string& m
+      : {
+            std::string("startWith lid;"),
+            std::string("startWith gate; startTime 0.1;")
+        }
+    )
+    {
+        const dictionary dict
+        (
+            demTest::dictFrom
+            (
+                materials
+                (
+                    "walls { gate { type plane; point (0 0 0); normal (0 0 1);"
+                    " material steel; } }"
+                    "monitors { discharge { type discharge; fines fines; "
+                  + m + " } }"
+                )
+            )
+        );
+        EXPECT_ANY_THROW
+        (
+            {
+                dem::demCloud cloud(dict, g);
+                dem::insertionManager::addFunctions
+                (
+                    cloud, dict, fileName::null, tempDir()
+                );
+            }
+        ) << m;
     }
 }

@@ -3,6 +3,7 @@
 #include "demCloud.H"
 #include "demDictRead.H"
 #include "OSspecific.H"
+#include "wall.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -35,6 +36,7 @@ Foam::dem::dischargeMonitor::dischargeMonitor
     (
         readScalarInRangeOrDefault(dict, "writeInterval", 0.01, 0, unbounded)
     ),
+    startWith_(-1),
     lastWrite_(-unbounded),
     started_(false),
     M0_(0),
@@ -52,6 +54,27 @@ Foam::dem::dischargeMonitor::dischargeMonitor
         FatalIOErrorInFunction(dict)
             << "Entry 'fines': unknown phase '" << finesName << "'"
             << exit(FatalIOError);
+    }
+    if (dict.found("startWith"))
+    {
+        const word w(dict.get<word>("startWith"));
+        if (dict.found("startTime"))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entries 'startTime' and 'startWith' exclude each other"
+                << exit(FatalIOError);
+        }
+        forAll(cloud.walls(), wi)
+        {
+            if (cloud.walls()[wi].name() == w) startWith_ = wi;
+        }
+        if (startWith_ < 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'startWith': no wall '" << w << "'"
+                << exit(FatalIOError);
+        }
+        startTime_ = unbounded;
     }
 }
 
@@ -179,6 +202,12 @@ void Foam::dem::dischargeMonitor::write(const demCloud& cloud)
 void Foam::dem::dischargeMonitor::postStep(demCloud& cloud)
 {
     const scalar t = cloud.time();
+    if (!started_ && startWith_ >= 0)
+    {
+        // The step its wall went (by its time or its openWhen)
+        const wall& w = cloud.walls()[startWith_];
+        if (!w.active(t) && t >= w.activeFrom()) startTime_ = w.activeUntil();
+    }
     if (!started_ && t >= startTime_)
     {
         started_ = true;

@@ -34,6 +34,7 @@ Usage
         fines         | name of the fines phase            | yes      |
         nSamples      | number of samples K, >= 1          | no       | 20
         startTime     | time the outlet opens [s]          | no       | first step
+        startWith     | a wall: start when it goes (a gate's activeUntil or openWhen); excludes startTime | no | -
         writeInterval | time between writes [s], >= 0 (0: every step) | no | 0.01
     \endtable
     Example:
@@ -84,6 +85,8 @@ private:
     label fines_;
     label nSamples_;
     scalar startTime_;
+    //- The wall whose removal starts the record (-1: startTime)
+    label startWith_;
     scalar writeInterval_;
     scalar lastWrite_;
 

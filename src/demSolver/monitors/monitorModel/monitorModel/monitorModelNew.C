@@ -25,7 +25,7 @@ Foam::autoPtr<Foam::dem::monitorModel> Foam::dem::monitorModel::New
         checkKeywords
         (
             dict,
-            wordList({"type", "fines", "nSamples", "startTime", "writeInterval"})
+            wordList({"type", "fines", "nSamples", "startTime", "startWith", "writeInterval"})
         );
     }
     if (modelType == "bed")
