@@ -73,6 +73,13 @@ def readInfo(run):
         info[key] = value.strip()
     for key in ("finesMass", "coarseMass", "openTime", "endTime"):
         info[key] = float(info[key])
+    # The gate's opening (runSeedHopper: "gateOpens <t> settled|deadline");
+    # openTime is its deadline
+    info["deadline"] = info["openTime"]
+    info["openedBy"] = "deadline"
+    if "gateOpens" in info:
+        t, _, by = info["gateOpens"].partition(" ")
+        info["openTime"], info["openedBy"] = float(t), by.strip()
     return info
 
 
@@ -228,10 +235,12 @@ def gatherConfig(config, runs, lines):
                               1e3*i["finesMass"], 1e3*i["coarseMass"],
                               i["seeds"], b["n"]))
         lines.append(
-            "    inflow ends %.3f s, settles %.3f s, gate opens %.3f s, "
-            "99 %% discharged %.3f s after the opening, %.3g g left at the end"
-            % (tm["inflowEnd"], tm["settle"], i["openTime"], tm["discharge"],
-               1e3*tm["left"]))
+            "    inflow ends %.3f s, settles %.3f s, gate opens %.3f s (%s; "
+            "deadline %.3f s), 99 %% discharged %.3f s after the opening, "
+            "%.3g g left at the end"
+            % (tm["inflowEnd"], tm["settle"], i["openTime"],
+               "settled" if i["openedBy"] == "settled" else "its deadline",
+               i["deadline"], tm["discharge"], 1e3*tm["left"]))
         lines.append(
             "    steady rate (20-80 %% fit) %.4g g/s; settled bed: bulk density "
             "%.0f kg/m3 (solids fraction %.3f, probe r %.1f mm at z %.1f mm), "
