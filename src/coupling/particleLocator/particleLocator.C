@@ -91,7 +91,12 @@ void Foam::particleLocator::calcGeometry()
 }
 
 
-Foam::label Foam::particleLocator::walk(const point& p, label celli) const
+Foam::label Foam::particleLocator::walk
+(
+    const point& p,
+    label celli,
+    scalar& depth
+) const
 {
     for (label step = 0; step <= maxWalk_; ++step)
     {
@@ -108,6 +113,7 @@ Foam::label Foam::particleLocator::walk(const point& p, label celli) const
             }
         }
 
+        depth = -worst;
         if (worst < -margin_[celli])
         {
             return celli;
@@ -138,15 +144,28 @@ Foam::label Foam::particleLocator::findCell
     const label seed
 ) const
 {
+    scalar depth;
+    return findCell(p, seed, depth);
+}
+
+
+Foam::label Foam::particleLocator::findCell
+(
+    const point& p,
+    const label seed,
+    scalar& depth
+) const
+{
     if (seed >= 0 && seed < mesh_.nCells())
     {
-        const label celli = walk(p, seed);
+        const label celli = walk(p, seed, depth);
         if (celli >= 0)
         {
             ++(celli == seed ? nSeedHits_ : nWalkHits_);
             return celli;
         }
     }
+    depth = 0;
 
     if (!bounds_.contains(p))
     {
@@ -212,9 +231,24 @@ Foam::dem::particleField<Foam::label>& Foam::particleLocator::cellField
 }
 
 
+Foam::dem::particleField<Foam::scalar>& Foam::particleLocator::depthField
+(
+    dem::particleStore& p
+)
+{
+    if (p.findField("cellDepth"))
+    {
+        return p.field<scalar>("cellDepth");
+    }
+    // Not migrated: 0 (no shortcut) until the next locate
+    return p.addField<scalar>("cellDepth", "m", 0, 0);
+}
+
+
 Foam::label Foam::particleLocator::locate(dem::particleStore& p) const
 {
     label* cells = cellField(p).data();
+    scalar* depth = depthField(p).data();
     nSeedHits_ = 0;
     nWalkHits_ = 0;
     nTreeSearches_ = 0;
@@ -223,7 +257,7 @@ Foam::label Foam::particleLocator::locate(dem::particleStore& p) const
     const vector* x = p.x();
     for (label i = 0; i < p.nOwned(); ++i)
     {
-        cells[i] = findCell(x[i], cells[i]);
+        cells[i] = findCell(x[i], cells[i], depth[i]);
         if (cells[i] < 0) ++nOutside;
     }
     return nOutside;

@@ -109,8 +109,14 @@ class particleLocator
         //- Planes, compact face lists and margins
         void calcGeometry();
 
-        //- Walk from celli; the cell containing p, or -1 if the walk fails
-        label walk(const point& p, label celli) const;
+        //- Walk from celli; the cell containing p, or -1 if the walk fails;
+        //- depth: the smallest distance of p from the face planes of the
+        //- cell returned (inside: positive)
+        label walk(const point& p, label celli, scalar& depth) const;
+
+        //- Cell containing p, -1 outside; seed: last known cell or -1;
+        //- depth as walk(), 0 if found by the tree search or outside
+        label findCell(const point& p, const label seed, scalar& depth) const;
 
 public:
 
@@ -149,6 +155,11 @@ public:
             {
                 return entryNormal_[e];
             }
+
+            //- The normals and offsets of all face entries (distance() of
+            //- entry e is (normals()[e] & x) - offsets()[e])
+            const vector* normals() const { return entryNormal_.cdata(); }
+            const scalar* offsets() const { return entryOffset_.cdata(); }
 
             //- Face label of face entry e
             label faceOf(const label e) const
@@ -193,8 +204,15 @@ public:
         //- The particle field "cell" of a store (declared if absent)
         static dem::particleField<label>& cellField(dem::particleStore& p);
 
+        //- The particle field "cellDepth" of a store (declared if absent)
+        static dem::particleField<scalar>& depthField(dem::particleStore& p);
+
         //- Locate the owned particles of a store into its cell field
-        //- (its values are the seeds). Returns the number outside the mesh
+        //- (its values are the seeds), and the smallest distance of each
+        //- from the face planes of its cell, the walk's, into the field
+        //- cellDepth [m] (0 where the tree search found the cell; not
+        //- migrated: 0 after a migration). Returns the number outside the
+        //- mesh
         label locate(dem::particleStore& p) const;
 
         // Statistics of the last locate()

@@ -19,6 +19,7 @@
 #include "IStringStream.H"
 #include "OSspecific.H"
 #include <gtest/gtest.h>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -987,6 +988,139 @@ TEST(particleInterpolation, cellPointTetsAsFullSearchOnDistortedMesh)
             EXPECT_LT(mag(Up[i] - URef.interpolate(b, tet)), 1e-13) << i;
         }
     }
+}
+
+
+// The locate's depth (particle field cellDepth, the smallest distance of
+// the centre from its cell's planes) lets divided skip the planes of a
+// particle whose points are all inside: the weights equal, to the bit,
+// those of the same particles in the same cells without the field; the
+// depth is that of the cell's planes for a walk, 0 after a tree search
+TEST(voidFraction, dividedDepthShortcutAsPlanes)
+{
+    testCase c(10, 6, 4, shearedVertices, "3 0.5 2");
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    dividedVoidFraction vfP(dictFrom("type divided;"), mesh, locator);
+    dividedVoidFraction vfQ(dictFrom("type divided;"), mesh, locator);
+
+    std::mt19937 gen(31);
+    std::uniform_real_distribution<double> u(0, 1);
+    dem::particleStore p;
+    const label n = 4000;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar y = 0.5*u(gen), z = 0.25*u(gen);
+        p.add
+        (
+            vector(u(gen) + 0.3*y + 0.2*z, y + 0.1*z, z),
+            Zero, Zero, 0.005 + 0.06*u(gen), 0, 2500
+        );
+    }
+    // The first locate searches the tree (no seeds), the second walks
+    locator.locate(p);
+    const scalar* depth = particleLocator::depthField(p).data();
+    for (label i = 0; i < n; ++i) ASSERT_EQ(depth[i], 0) << i;
+    for (label i = 0; i < n; ++i)
+    {
+        p.x()[i] += 0.004*vector(u(gen) - 0.5, u(gen) - 0.5, u(gen) - 0.5);
+    }
+    locator.locate(p);
+    depth = particleLocator::depthField(p).data();
+    const label* cell = particleLocator::cellField(p).data();
+
+    // The same particles in the same cells, without a depth field
+    dem::particleStore q;
+    for (label i = 0; i < n; ++i)
+    {
+        q.add(p.x()[i], Zero, Zero, p.d()[i], 0, 2500);
+    }
+    label* qCell = particleLocator::cellField(q).data();
+    for (label i = 0; i < n; ++i) qCell[i] = cell[i];
+    ASSERT_FALSE(q.findField("cellDepth"));
+
+    vfP.weights(p);
+    vfQ.weights(q);
+    label nWalked = 0, nShortcut = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const SubList<label> cp = vfP.particleCells(i);
+        const SubList<label> cq = vfQ.particleCells(i);
+        const SubList<scalar> wp = vfP.particleWeights(i);
+        const SubList<scalar> wq = vfQ.particleWeights(i);
+        ASSERT_EQ(cp.size(), cq.size()) << i;
+        forAll(cp, k)
+        {
+            EXPECT_EQ(cp[k], cq[k]) << i;
+            EXPECT_EQ(wp[k], wq[k]) << i;
+        }
+        if (cell[i] < 0 || depth[i] == 0) continue;
+        ++nWalked;
+        scalar worst = -GREAT;
+        for
+        (
+            label e = locator.cellStart()[cell[i]];
+            e < locator.cellStart()[cell[i] + 1];
+            ++e
+        )
+        {
+            worst = max(worst, locator.distance(e, p.x()[i]));
+        }
+        EXPECT_EQ(depth[i], -worst) << i;
+        const scalar reach =
+            0.5*p.d()[i]*(std::cbrt(22.0/29.0) + 1e-12) + 1e-15*mag(p.x()[i]);
+        if (depth[i] > reach)
+        {
+            ++nShortcut;
+            EXPECT_EQ(cp.size(), 1) << i;
+        }
+    }
+    EXPECT_GT(nWalked, n/2);
+    EXPECT_GT(nShortcut, n/10);
+    EXPECT_LT(nShortcut, nWalked - n/10);
+}
+
+
+// The vector and scalar spread in one pass give the fields of two spreads
+// to the bit
+TEST(voidFraction, spreadBothInOnePass)
+{
+    testCase c(10, 6, 4, shearedVertices, "3 0.5 2");
+    const fvMesh& mesh = *c.mesh;
+    particleLocator locator(mesh);
+    dividedVoidFraction vf(dictFrom("type divided;"), mesh, locator);
+    std::mt19937 gen(37);
+    std::uniform_real_distribution<double> u(0, 1);
+    dem::particleStore p;
+    const label n = 3000;
+    List<vector> F(n);
+    scalarList K(n);
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar y = 0.5*u(gen), z = 0.25*u(gen);
+        p.add
+        (
+            vector(u(gen) + 0.3*y + 0.2*z, y + 0.1*z, z),
+            Zero, Zero, 0.01 + 0.1*u(gen), 0, 2500
+        );
+        F[i] = vector(u(gen) - 0.5, u(gen), -u(gen));
+        K[i] = u(gen);
+    }
+    locator.locate(p);
+    vf.weights(p);
+    volVectorField f1(makeVector(mesh, "f1")), f2(makeVector(mesh, "f2"));
+    volScalarField k1(makeScalar(mesh, "k1")), k2(makeScalar(mesh, "k2"));
+    vf.spread(F.cdata(), f1);
+    vf.spread(K.cdata(), k1);
+    vf.spread(F.cdata(), f2, K.cdata(), k2);
+    label nNonZero = 0;
+    forAll(f1, k)
+    {
+        EXPECT_EQ(f1[k], f2[k]) << k;
+        EXPECT_EQ(k1[k], k2[k]) << k;
+        nNonZero += (k1[k] > 0);
+    }
+    EXPECT_GT(nNonZero, mesh.nCells()/2);
 }
 
 

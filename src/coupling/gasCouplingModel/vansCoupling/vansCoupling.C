@@ -196,18 +196,16 @@ void Foam::vansCoupling::interpolateToParticles()
         vansGas::reconstruct(fvc::interpolate(gas_.alpha())*gas_.phi())
        /gas_.alpha()
     );
-    List<vector> v;
+    // Straight into the particle fields
     interpolation_.setPositions(p);
-    interpolation_.interpolate(Uflux, v);
-    std::copy(v.begin(), v.end(), gasU_.data());
-    interpolation_.interpolateGradient(gas_.p(), v);
+    interpolation_.interpolate(Uflux, gasU_.data());
+    vector* gradP = gasGradP_.data();
+    interpolation_.interpolateGradient(gas_.p(), gradP);
     const scalar rho = gas_.rho().value();
-    for (label i = 0; i < n; ++i) gasGradP_.values()[i] = rho*v[i];
+    for (label i = 0; i < n; ++i) gradP[i] = rho*gradP[i];
     if (twoWay_)
     {
-        List<scalar> a;
-        interpolation_.interpolate(gas_.alpha(), a);
-        std::copy(a.begin(), a.end(), gasAlpha_.data());
+        interpolation_.interpolate(gas_.alpha(), gasAlpha_.data());
     }
     scalarField dSauter(mesh_.nCells());
     UList<scalar> y(gasY_.data(), n);
@@ -259,8 +257,7 @@ void Foam::vansCoupling::exchangeMomentum(const scalar dtFluid)
         coeff[i] = SpTime[i]/dtFluid;
         if (cell[i] >= 0) gained += J[i];
     }
-    voidFraction_->spread(force.cdata(), gas_.Fp());
-    voidFraction_->spread(coeff.cdata(), gas_.Ksl());
+    voidFraction_->spread(force.cdata(), gas_.Fp(), coeff.cdata(), gas_.Ksl());
     gas_.Ksl().correctBoundaryConditions();
     gas_.Fp().correctBoundaryConditions();
     reduce(gained, sumOp<vector>());

@@ -71,6 +71,13 @@ Foam::dividedVoidFraction::dividedVoidFraction
     crossingNormal_.setSize(2*maxFaces);
     count_.setSize(maxFaces + 1);
 
+    forAll(directions_, di)
+    {
+        dirX_[di] = directions_[di].x();
+        dirY_[di] = directions_[di].y();
+        dirZ_[di] = directions_[di].z();
+    }
+
     label k = 0;
     satellites_[k++] = Zero;
     for (const vector& e : directions_)
@@ -84,6 +91,11 @@ Foam::dividedVoidFraction::dividedVoidFraction
 void Foam::dividedVoidFraction::beginWeights()
 {
     nPointsOutside_ = 0;
+    const dem::particleFieldBase* f = store().findField("cellDepth");
+    depth_ =
+        f && f->info().kind == dem::fieldKind::scalarKind
+      ? static_cast<const dem::particleField<scalar>*>(f)->data()
+      : nullptr;
 }
 
 
@@ -135,16 +147,24 @@ Foam::label Foam::dividedVoidFraction::crossingPlanes
 )
 {
     const particleLocator& loc = locator_;
+    // Raw arrays: the stores below cannot alias them
+    const vector* normal = loc.normals();
+    const scalar* offset = loc.offsets();
+    label* crossing = crossing_.data();
+    scalar* distance = crossingDistance_.data();
+    vector* crossingNormal = crossingNormal_.data();
     label m = m0;
-    for (label e = loc.cellStart()[celli]; e < loc.cellStart()[celli + 1]; ++e)
+    const label e1 = loc.cellStart()[celli + 1];
+    for (label e = loc.cellStart()[celli]; e < e1; ++e)
     {
-        if (loc.faceOf(e) == facei) continue;
-        const scalar s = loc.distance(e, x);
+        if (facei >= 0 && loc.faceOf(e) == facei) continue;
+        // loc.distance(e, x)
+        const scalar s = (normal[e] & x) - offset[e];
         if (!(s < -reach))
         {
-            crossing_[m] = e;
-            crossingDistance_[m] = s;
-            crossingNormal_[m] = loc.normal(e);
+            crossing[m] = e;
+            distance[m] = s;
+            crossingNormal[m] = normal[e];
             ++m;
         }
     }
@@ -184,6 +204,15 @@ void Foam::dividedVoidFraction::addParticle
     // margin for the round-off of the points' coordinates)
     const scalar reach = R*(reach_ + 1e-12) + 1e-15*mag(x);
 
+    // The locate's depth (the smallest distance of the centre from the
+    // cell's planes, from the same signed distances): the whole sphere of
+    // points is inside all of them, as crossingPlanes would find
+    if (depth_ && depth_[currentParticle()] > reach)
+    {
+        append(celli, 1);
+        return;
+    }
+
     // The faces whose planes the satellite points can cross: only they can
     // separate a point from the cell (the others are farther than reach)
     const label m = crossingPlanes(x, reach, celli, -1, 0);
@@ -198,47 +227,80 @@ void Foam::dividedVoidFraction::addParticle
     // (the walk's first step; the first such face on a tie), or m if it is
     // inside all of them. The distance of the points along direction e
     // from a plane of normal n is the centre's plus r (e & n), r = R r1 or
-    // R r2: one product per point and plane, branch-free selects
-    const scalar R1 = R*r1_;
-    const scalar R2 = R*r2_;
-    for (label k = 1; k < nPoints; ++k)
+    // R r2: one product per point and plane, with branch-free selects on
+    // pairs of directions (GCC vector extensions: the same operations per
+    // lane as the scalar expressions)
+    typedef double v2d __attribute__((vector_size(16)));
+    typedef long long v2l __attribute__((vector_size(16)));
+    const v2d R1 = {R*r1_, R*r1_};
+    const v2d R2 = {R*r2_, R*r2_};
+    const v2d zero = {0, 0};
+    const v2l none = {m, m};
+    v2d worst1[7], worst2[7];
+    v2l beyond1[7], beyond2[7];
+    for (label v = 0; v < 7; ++v)
     {
-        worst_[k] = 0;
-        beyondOf_[k] = m;
+        worst1[v] = zero;
+        worst2[v] = zero;
+        beyond1[v] = none;
+        beyond2[v] = none;
     }
     for (label j = 0; j < m; ++j)
     {
         const vector& n = crossingNormal_[j];
-        const scalar dj = crossingDistance_[j];
-        forAll(directions_, di)
+        const v2d nx = {n.x(), n.x()};
+        const v2d ny = {n.y(), n.y()};
+        const v2d nz = {n.z(), n.z()};
+        const v2d dj = {crossingDistance_[j], crossingDistance_[j]};
+        const v2l jj = {j, j};
+        for (label v = 0; v < 7; ++v)
         {
-            const scalar q = directions_[di] & n;
-            const label k1 = 1 + 2*di;
-            const label k2 = k1 + 1;
-            const scalar s1 = dj + R1*q;
-            const scalar s2 = dj + R2*q;
-            const label b1 = (s1 > worst_[k1]);
-            const label b2 = (s2 > worst_[k2]);
-            worst_[k1] = std::max(worst_[k1], s1);
-            worst_[k2] = std::max(worst_[k2], s2);
-            beyondOf_[k1] += b1*(j - beyondOf_[k1]);
-            beyondOf_[k2] += b2*(j - beyondOf_[k2]);
+            // directions_[di] & n for di = 2 v, 2 v + 1
+            const v2d ex = {dirX_[2*v], dirX_[2*v + 1]};
+            const v2d ey = {dirY_[2*v], dirY_[2*v + 1]};
+            const v2d ez = {dirZ_[2*v], dirZ_[2*v + 1]};
+            const v2d q = ex*nx + ey*ny + ez*nz;
+            const v2d s1 = dj + R1*q;
+            const v2d s2 = dj + R2*q;
+            const v2l b1 = (s1 > worst1[v]);
+            const v2l b2 = (s2 > worst2[v]);
+            worst1[v] = b1 ? s1 : worst1[v];
+            worst2[v] = b2 ? s2 : worst2[v];
+            beyond1[v] = b1 ? jj : beyond1[v];
+            beyond2[v] = b2 ? jj : beyond2[v];
         }
     }
-    // Counted per face by comparisons (an increment of count_[beyondOf_[k]]
-    // per point would chain through memory)
+    // Counted per face by comparisons (an increment of a counter per
+    // point would chain through memory)
     label nBeyond = 0;
     for (label j = 0; j < m; ++j)
     {
-        label c = 0;
-        for (label k = 1; k < nPoints; ++k)
+        const v2l jj = {j, j};
+        v2l c = {0, 0};
+        for (label v = 0; v < 7; ++v)
         {
-            c += (beyondOf_[k] == j);
+            // A true comparison is -1
+            c -= (beyond1[v] == jj);
+            c -= (beyond2[v] == jj);
         }
-        count_[j] = c;
-        nBeyond += c;
+        count_[j] = label(c[0] + c[1]);
+        nBeyond += count_[j];
     }
     count_[m] = nPoints - 1 - nBeyond;
+    // Per satellite point k = 1 + 2 di + shell, when needed
+    bool pointsSet = false;
+    const auto setPoints = [&]()
+    {
+        for (label v = 0; v < 7; ++v)
+        {
+            for (label l = 0; l < 2; ++l)
+            {
+                beyondOf_[1 + 2*(2*v + l)] = label(beyond1[v][l]);
+                beyondOf_[2 + 2*(2*v + l)] = label(beyond2[v][l]);
+            }
+        }
+        pointsSet = true;
+    };
 
     // The centre, the points inside every crossing plane, and the shares
     // of lost points
@@ -260,6 +322,7 @@ void Foam::dividedVoidFraction::addParticle
             add(start, next, count_[j]);
             continue;
         }
+        if (!pointsSet) setPoints();
         label nNext = 0;
         for (label k = 1; k < nPoints; ++k)
         {

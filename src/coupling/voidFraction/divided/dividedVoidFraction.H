@@ -36,7 +36,8 @@ Description
     warped faces the planes of the face centres and area vectors decide.
     Shortcuts that give the walk's result without walking: a particle
     whose outer shell (radius 0.912 R) lies inside all face planes of its
-    cell puts its whole volume there; otherwise only the planes the outer
+    cell puts its whole volume there (known without a plane when the
+    locate's depth, the particle field cellDepth, exceeds that radius); otherwise only the planes the outer
     shell crosses are tested, the points' distances from them formed from
     the centre's and the directions' projections on the normal; a point
     beyond such a face goes to the cell across it without a walk when it
@@ -81,11 +82,19 @@ class dividedVoidFraction
     //- The 14 unit directions of the shells; satellite point 1 + 2 d is
     //- at radius r1_ along direction d, point 2 + 2 d at r2_
     List<vector> directions_;
+    //- Their components
+    FixedList<scalar, 14> dirX_;
+    FixedList<scalar, 14> dirY_;
+    FixedList<scalar, 14> dirZ_;
     scalar r1_;
     scalar r2_;
 
     //- Radius of the outer shell of points, for a unit radius
     scalar reach_;
+
+    //- The particle field cellDepth of the store (set by the locate), or
+    //- nullptr
+    const scalar* depth_ = nullptr;
 
     //- Satellite points that fell outside the mesh at the last weights()
     label nPointsOutside_;
@@ -103,10 +112,8 @@ class dividedVoidFraction
     labelList count_;
 
     //- Per satellite point of the current particle: the crossing face it
-    //- is farthest beyond (or the number of crossing faces: inside all),
-    //- and that largest signed distance (or zero)
+    //- is farthest beyond (or the number of crossing faces: inside all)
     FixedList<label, 29> beyondOf_;
-    FixedList<scalar, 29> worst_;
 
     //- Cell of a satellite point (-1 outside), walking from celli
     label findCell(const point& x, label celli) const;

@@ -157,6 +157,8 @@ Foam::label Foam::particleInterpolation::setPositions
     const bool cellPoint = (scheme_ == "cellPoint");
     label* tetFace = nullptr;
     label* tetPt = nullptr;
+    label* tetCell = nullptr;
+    label* tetTri[3] = {nullptr, nullptr, nullptr};
     if (cellPoint)
     {
         tri_.setSize(n);
@@ -166,9 +168,18 @@ Foam::label Foam::particleInterpolation::setPositions
         {
             p.addField<label>("tetFace", "", 0, -1);
             p.addField<label>("tetPt", "", 0, -1);
+            p.addField<label>("tetCell", "", 0, -1);
+            for (const char* name : {"tetPoint0", "tetPoint1", "tetPoint2"})
+            {
+                p.addField<label>(name, "", 0, -1);
+            }
         }
         tetFace = p.field<label>("tetFace").data();
         tetPt = p.field<label>("tetPt").data();
+        tetCell = p.field<label>("tetCell").data();
+        tetTri[0] = p.field<label>("tetPoint0").data();
+        tetTri[1] = p.field<label>("tetPoint1").data();
+        tetTri[2] = p.field<label>("tetPoint2").data();
     }
     const label* cell = voidFractionModel::cells(p);
     const vector* x = p.x();
@@ -176,36 +187,51 @@ Foam::label Foam::particleInterpolation::setPositions
     const pointField& pts = mesh_.points();
     for (label i = 0; i < n; ++i)
     {
-        cell_[i] = cell[i];
-        if (cell[i] < 0)
+        const label celli = cell[i];
+        cell_[i] = celli;
+        if (celli < 0)
         {
             ++nOutside_;
             continue;
         }
         if (!cellPoint) continue;
 
-        // The last tetrahedron if it still holds the point
-        if (isTetOf(tetFace[i], tetPt[i], cell[i]))
+        // The last tetrahedron if it still holds the point: its face
+        // points kept if it was found in this cell, else (the particle
+        // changed cell across the tetrahedron's face) from the face
+        bool haveTri = (tetCell[i] == celli);
+        triFace t;
+        if (haveTri)
         {
-            const triFace t
-            (
-                tetIndices(cell[i], tetFace[i], tetPt[i]).faceTriIs(mesh_)
-            );
-            const barycentric b = toBarycentric
-            (
-                C[cell[i]], pts[t[0]], pts[t[1]], pts[t[2]], x[i]
-            );
+            t = triFace(tetTri[0][i], tetTri[1][i], tetTri[2][i]);
+        }
+        else if (isTetOf(tetFace[i], tetPt[i], celli))
+        {
+            t = tetIndices(celli, tetFace[i], tetPt[i]).faceTriIs(mesh_);
+            haveTri = true;
+        }
+        if (haveTri)
+        {
+            const barycentric b =
+                toBarycentric(C[celli], pts[t[0]], pts[t[1]], pts[t[2]], x[i]);
             if (cmptMin(b) >= 0)
             {
                 tri_[i] = t;
                 coordinates_[i] = b;
+                if (tetCell[i] != celli)
+                {
+                    tetCell[i] = celli;
+                    for (label k = 0; k < 3; ++k) tetTri[k][i] = t[k];
+                }
                 continue;
             }
         }
         tetIndices tetIs;
-        findTet(x[i], cell[i], tetIs, tri_[i], coordinates_[i]);
+        findTet(x[i], celli, tetIs, tri_[i], coordinates_[i]);
         tetFace[i] = tetIs.face();
         tetPt[i] = tetIs.tetPt();
+        tetCell[i] = celli;
+        for (label k = 0; k < 3; ++k) tetTri[k][i] = tri_[i][k];
     }
     return nOutside_;
 }
@@ -215,6 +241,17 @@ Foam::label Foam::particleInterpolation::interpolateGradient
 (
     const volScalarField& field,
     List<vector>& values
+) const
+{
+    const tmp<volVectorField> tgrad(fvc::grad(field));
+    return interpolate(tgrad(), values);
+}
+
+
+Foam::label Foam::particleInterpolation::interpolateGradient
+(
+    const volScalarField& field,
+    vector* values
 ) const
 {
     const tmp<volVectorField> tgrad(fvc::grad(field));

@@ -18,7 +18,9 @@ Description
     the tetrahedron of each particle and its barycentric coordinates, once
     for all the fields interpolated at these positions: the tetrahedron
     of the particle's last setPositions() (particle fields tetFace and
-    tetPt, which follow the particles) if it is of the same cell and
+    tetPt, which follow the particles, with the cell it was found in and
+    its three face points, tetCell and tetPoint0-2, so that a particle
+    still in that cell needs no face lookup) if it is of the same cell and
     still holds the point (all coordinates >= 0); otherwise the face whose
     pyramid (apex the cell centre) contains the point is the one of the
     largest ((x - C) & S_f)/((C_f - C) & S_f), and its triangles are
@@ -118,6 +120,14 @@ public:
         List<Type>& values
     ) const;
 
+    //- The same into values[0] to values[n - 1], n the number of positions
+    template<class Type>
+    label interpolate
+    (
+        const GeometricField<Type, fvPatchField, volMesh>& field,
+        Type* values
+    ) const;
+
     //- Values of field at the owned particles of p (setPositions(p) and
     //- interpolate(field, values))
     template<class Type>
@@ -138,6 +148,13 @@ public:
     (
         const volScalarField& field,
         List<vector>& values
+    ) const;
+
+    //- The same into values[0] to values[n - 1]
+    label interpolateGradient
+    (
+        const volScalarField& field,
+        vector* values
     ) const;
 
     //- fvc::grad(field) interpolated at the owned particles of p

@@ -7,8 +7,19 @@ Foam::label Foam::particleInterpolation::interpolate
     List<Type>& values
 ) const
 {
+    values.setSize(cell_.size());
+    return interpolate(field, values.data());
+}
+
+
+template<class Type>
+Foam::label Foam::particleInterpolation::interpolate
+(
+    const GeometricField<Type, fvPatchField, volMesh>& field,
+    Type* values
+) const
+{
     const label n = cell_.size();
-    values.setSize(n);
     const Field<Type>& psi = field.primitiveField();
     if (scheme_ == "cell")
     {

@@ -66,6 +66,7 @@ Foam::label Foam::voidFractionModel::weights(const dem::particleStore& p)
     nOutside_ = 0;
 
     offsets_[0] = 0;
+    store_ = &p;
     beginWeights();
     for (label i = 0; i < n; ++i)
     {
@@ -254,6 +255,41 @@ void Foam::voidFractionModel::spread
 ) const
 {
     spreadAll(perParticle, perVolume);
+}
+
+
+
+void Foam::voidFractionModel::spread
+(
+    const vector* qv,
+    volVectorField& outV,
+    const scalar* qs,
+    volScalarField& outS
+) const
+{
+    vectorField& fv = outV.primitiveFieldRef();
+    scalarField& fs = outS.primitiveFieldRef();
+    fv = Zero;
+    fs = Zero;
+    const label n = offsets_.size() - 1;
+    for (label i = 0; i < n; ++i)
+    {
+        for (label k = offsets_[i]; k < offsets_[i+1]; ++k)
+        {
+            const label c = cells_[k];
+            fv[c] += weights_[k]*qv[i];
+            fs[c] += weights_[k]*qs[i];
+        }
+    }
+    if (Pstream::parRun())
+    {
+        spreadRemote(qv, fv);
+        spreadRemote(qs, fs);
+    }
+    fv /= outV.mesh().V().field();
+    fs /= outS.mesh().V().field();
+    outV.correctBoundaryConditions();
+    outS.correctBoundaryConditions();
 }
 
 

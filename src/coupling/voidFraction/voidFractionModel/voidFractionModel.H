@@ -115,6 +115,12 @@ protected:
             const label celli
         ) = 0;
 
+        //- The store of the current weights() call
+        const dem::particleStore& store() const { return *store_; }
+
+        //- The index of the particle addParticle() is called for
+        label currentParticle() const { return particle_; }
+
         //- Called by weights() before the first and after the last particle
         virtual void beginWeights() {}
         virtual void endWeights() {}
@@ -141,7 +147,8 @@ private:
 
     // Shares on other processors (parallel)
 
-        //- The particle weights() is at
+        //- The store and the particle weights() is at
+        const dem::particleStore* store_ = nullptr;
         label particle_ = 0;
         //- Particle, point and weight of each share on another processor
         DynamicList<label> remoteOf_;
@@ -227,6 +234,16 @@ public:
         //- caller's (quantity/m^3)
         void spread(const scalar* perParticle, volScalarField& perVolume) const;
         void spread(const vector* perParticle, volVectorField& perVolume) const;
+
+        //- Both in one pass over the weights (the same values as two
+        //- spread() calls)
+        void spread
+        (
+            const vector* vectorPerParticle,
+            volVectorField& vectorPerVolume,
+            const scalar* scalarPerParticle,
+            volScalarField& scalarPerVolume
+        ) const;
 
         //- Owned particles outside the mesh at the last weights()
         label nOutside() const { return nOutside_; }
