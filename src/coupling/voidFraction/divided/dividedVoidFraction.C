@@ -229,15 +229,16 @@ void Foam::dividedVoidFraction::addParticle
     // from a plane of normal n is the centre's plus r (e & n), r = R r1 or
     // R r2: one product per point and plane, with branch-free selects on
     // pairs of directions (GCC vector extensions: the same operations per
-    // lane as the scalar expressions)
+    // lane as the scalar expressions); the faces are held as doubles (a
+    // 64-bit integer comparison is not in SSE2)
     typedef double v2d __attribute__((vector_size(16)));
     typedef long long v2l __attribute__((vector_size(16)));
     const v2d R1 = {R*r1_, R*r1_};
     const v2d R2 = {R*r2_, R*r2_};
     const v2d zero = {0, 0};
-    const v2l none = {m, m};
+    const v2d none = {scalar(m), scalar(m)};
     v2d worst1[7], worst2[7];
-    v2l beyond1[7], beyond2[7];
+    v2d beyond1[7], beyond2[7];
     for (label v = 0; v < 7; ++v)
     {
         worst1[v] = zero;
@@ -252,7 +253,7 @@ void Foam::dividedVoidFraction::addParticle
         const v2d ny = {n.y(), n.y()};
         const v2d nz = {n.z(), n.z()};
         const v2d dj = {crossingDistance_[j], crossingDistance_[j]};
-        const v2l jj = {j, j};
+        const v2d jj = {scalar(j), scalar(j)};
         for (label v = 0; v < 7; ++v)
         {
             // directions_[di] & n for di = 2 v, 2 v + 1
@@ -275,7 +276,7 @@ void Foam::dividedVoidFraction::addParticle
     label nBeyond = 0;
     for (label j = 0; j < m; ++j)
     {
-        const v2l jj = {j, j};
+        const v2d jj = {scalar(j), scalar(j)};
         v2l c = {0, 0};
         for (label v = 0; v < 7; ++v)
         {
