@@ -248,7 +248,8 @@ Foam::dem::particleField<Foam::scalar>& Foam::particleLocator::depthField
 Foam::label Foam::particleLocator::locate(dem::particleStore& p) const
 {
     label* cells = cellField(p).data();
-    scalar* depth = depthField(p).data();
+    scalar* depth =
+        p.findField("cellDepth") ? depthField(p).data() : nullptr;
     nSeedHits_ = 0;
     nWalkHits_ = 0;
     nTreeSearches_ = 0;
@@ -257,7 +258,10 @@ Foam::label Foam::particleLocator::locate(dem::particleStore& p) const
     const vector* x = p.x();
     for (label i = 0; i < p.nOwned(); ++i)
     {
-        cells[i] = findCell(x[i], cells[i], depth[i]);
+        cells[i] =
+            depth
+          ? findCell(x[i], cells[i], depth[i])
+          : findCell(x[i], cells[i]);
         if (cells[i] < 0) ++nOutside;
     }
     return nOutside;

@@ -208,11 +208,11 @@ public:
         static dem::particleField<scalar>& depthField(dem::particleStore& p);
 
         //- Locate the owned particles of a store into its cell field
-        //- (its values are the seeds), and the smallest distance of each
-        //- from the face planes of its cell, the walk's, into the field
-        //- cellDepth [m] (0 where the tree search found the cell; not
-        //- migrated: 0 after a migration). Returns the number outside the
-        //- mesh
+        //- (its values are the seeds) and, if the store has the field
+        //- cellDepth (depthField()), the smallest distance of each from
+        //- the face planes of its cell, the walk's, into it [m] (0 where
+        //- the tree search found the cell; not migrated: 0 after a
+        //- migration). Returns the number outside the mesh
         label locate(dem::particleStore& p) const;
 
         // Statistics of the last locate()

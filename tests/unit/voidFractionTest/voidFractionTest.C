@@ -1017,7 +1017,9 @@ TEST(voidFraction, dividedDepthShortcutAsPlanes)
             Zero, Zero, 0.005 + 0.06*u(gen), 0, 2500
         );
     }
-    // The first locate searches the tree (no seeds), the second walks
+    // The first locate searches the tree (no seeds), the second walks;
+    // the depth is kept where the store has the field
+    particleLocator::depthField(p);
     locator.locate(p);
     const scalar* depth = particleLocator::depthField(p).data();
     for (label i = 0; i < n; ++i) ASSERT_EQ(depth[i], 0) << i;
@@ -1037,7 +1039,10 @@ TEST(voidFraction, dividedDepthShortcutAsPlanes)
     }
     label* qCell = particleLocator::cellField(q).data();
     for (label i = 0; i < n; ++i) qCell[i] = cell[i];
+    // (a locate without the field does not declare it)
+    locator.locate(q);
     ASSERT_FALSE(q.findField("cellDepth"));
+    for (label i = 0; i < n; ++i) ASSERT_EQ(qCell[i], cell[i]) << i;
 
     vfP.weights(p);
     vfQ.weights(q);

@@ -112,6 +112,9 @@ Foam::vansCoupling::vansCoupling
     force_(nullptr),
     profile_(false)
 {
+    // The locate keeps each particle's depth in its cell (divided's
+    // shortcut for a particle whose sphere is inside its cell)
+    particleLocator::depthField(cloud.particles());
     force_ = new gasParticleForce
     (
         drag_(), gas_.rho().value(),
