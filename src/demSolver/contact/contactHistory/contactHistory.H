@@ -5,10 +5,17 @@ Struct
 Description
     What a contact carries from one DEM step to the next, particle-particle
     and particle-wall alike: the tangential spring xi [m] (tangentialSpring),
-    the normal state (newContact: the bodies were apart at the last step;
-    firstStepDone: the contact's first step is done and has set the second
-    step's normal force, kept as the normal velocity change dv [m/s] it
-    gives in a step; inContact; see contactLaw).
+    the normal state and the one number that goes with it, dv (see
+    contactLaw):
+    - newContact: the bodies were apart at the last step (dv unused);
+    - firstStepDone: the first step of a contact is done; dv is the time
+      [s] from the onset to that step (linear law), or the normal velocity
+      change [m/s] of the second step's force (Hertz);
+    - secondStepDone: dv is the normal velocity change [m/s] of the third
+      step's force (linear law);
+    - lastStepDue: the force vanishes within the last step; dv is the
+      normal velocity change [m/s] of the step after it;
+    - inContact: dv is the overlap at the last step [m] (0: unknown).
     Histories are kept by the cloud, keyed by the particles' global ids
     (and wall and feature for walls).
 \*---------------------------------------------------------------------------*/
@@ -25,11 +32,18 @@ namespace dem
 struct contactHistory
 {
     //- Normal states
-    enum : label { newContact = -1, firstStepDone = 1, inContact = 0 };
+    enum : label
+    {
+        newContact = -1,
+        inContact = 0,
+        firstStepDone = 1,
+        secondStepDone = 2,
+        lastStepDue = 3
+    };
 
     //- Tangential spring [m]
     vector xi = Zero;
-    //- Normal velocity change of the second step's force [m/s]
+    //- The normal state's number (see above)
     scalar dv = 0;
     //- Normal state
     label state = newContact;

@@ -72,16 +72,21 @@ void Foam::dem::contactLaw::otherStep
 )
 {
     const scalar m = g.mEff, hs = 0.5*dt, v = g.vn;
-    if (h.state == contactHistory::firstStepDone)
+    if (h.state > contactHistory::inContact)
     {
-        // The second step: the force the first step set
+        // The force the last step set (firstStepDone of the Hertz law,
+        // secondStepDone and lastStepDue of the linear law)
         const scalar f = m*h.dv/dt;
         h.state = contactHistory::inContact;
-        h.dv = 0;
+        h.dv = g.delta;
         r = {f, f, kt, etaT};
         return;
     }
-    h.state = contactHistory::inContact;
+    if (h.state != contactHistory::inContact)
+    {
+        h.state = contactHistory::inContact;
+        h.dv = 0;
+    }
     const scalar fu = fe + eta*v;
     const scalar rate = (ke + etaD*v)*v - eta*max(fu, scalar(0))/m;
     const bool last = g.delta + v*dt <= 0;
@@ -90,6 +95,7 @@ void Foam::dem::contactLaw::otherStep
     {
         // Undamped: velocity Verlet's symplectic sampling (energy)
         f = max(fu, scalar(0));
+        h.dv = g.delta;
     }
     else if (last || fu <= mag(rate)*hs)
     {
@@ -97,20 +103,17 @@ void Foam::dem::contactLaw::otherStep
         // the end (the Hertz dashpot force is not; it returns to zero from
         // below as the overlap closes)
         scalar lo = -hs, hi = last ? 3*hs : hs;
-        if (eta > 0)
-        {
-            const scalar q = fu/eta;
-            const scalar qRate =
-                (ke - fe*etaD/eta)*v/eta - max(fu, scalar(0))/m;
-            if (qRate < 0) hi = min(hi, -q/qRate);
-            else if (qRate > 0) lo = max(lo, -q/qRate);
-            else if (q <= 0) hi = lo;
-        }
+        const scalar q = fu/eta;
+        const scalar qRate = (ke - fe*etaD/eta)*v/eta - max(fu, scalar(0))/m;
+        if (qRate < 0) hi = min(hi, -q/qRate);
+        else if (qRate > 0) lo = max(lo, -q/qRate);
+        else if (q <= 0) hi = lo;
         f = clippedLinearImpulse(fu, rate, lo, hi, dt);
+        h.dv = g.delta;
     }
     else
     {
-        f = ordinaryForce(fu, v, ke, eta, m, dt);
+        f = ordinaryForce(fe, v, ke, eta, m, dt, g.delta, h);
     }
     f = max(f, scalar(0));
     r = {f, f, kt, etaT};

@@ -23,34 +23,44 @@ Description
 
     Integration over a step (h = dt/2; the force of step n acts on
     velocity Verlet's interval [t_n - h, t_n + h]). An ordinary step (in
-    contact at the last step, the force above half its elastic part) takes
-    the law's force fu = f_e + eta v at the current overlap and predicted
-    velocity v, as velocity Verlet does, with the dashpot corrected to
-    second order in dt (ordinaryForce): the prediction lags the velocity
-    at the step's centre by dt^2 j/2, and the mean of the force over the
-    interval exceeds its value at the centre by dt^2 eta j/24; with the
-    jerk of the spring's force, j = -k_e v/m* (k_e the elastic stiffness),
-    the force is f_e + eta v (1 - 13/24 k_e dt^2/m*), a dashpot 1.3 % weaker
-    at 20 steps per linear collision time. The jerk of the contact's own
-    dashpot is left out: it would take the contact's force as the bodies'
-    acceleration and so stiffen a contact that carries a steady load (a
-    resting bed) by 13/24 (eta dt/m*)^2, 8 % for e = 0.1 at
-    collisionTimeRatio 20. The others, a few per contact:
-    - The first step of a contact (new, approaching, overlap delta
-      < 1.5 v dt: it began at sigma = delta/v before the step's centre)
-      gives the impulse of the two-body solution from the onset to
-      t_n + h, plus m* eps/dt, eps the overlap the bodies gained in
-      [t_n - sigma, t_n] without force (the excess of v sigma over the
-      two-body overlap). It sets the second step's force (kept in the
-      history's dv as the velocity change it gives): the two-body impulse
-      over [t_n + h, t_n + 3h], less m* eps/dt, and less eta eps/(2 dt),
-      the dashpot's response to the half of eps/dt that the third step's
-      predicted velocity carries. Onset and position are then those of the
-      two-body solution, whatever the phase of the onset within the step.
-    - A step in which the force reaches zero (the end of a contact) takes
-      the mean over the step of the force linearised in time, cut at zero
-      and where q = f_e/eta + v (linearised) vanishes; when the bodies will
-      be apart at the next step, the mean extends to t_n + 3h.
+    contact at the last step, the force above half its elastic part and
+    not vanishing within 3/2 steps at the spring's rate) takes the law's
+    elastic force f_e at the current overlap plus the dashpot eta applied
+    to a weighted mean of two normal speeds (ordinaryForce): the predicted
+    one v, as velocity Verlet takes it, and the mean speed of the last
+    step v_h = (delta_n - delta_{n-1})/dt from the overlap the history
+    keeps. For an isolated linear contact the steps are then a linear map
+    of (delta_n, v_h, f_{n-1}); the weights, a series in a = k_e dt^2/m*
+    and b = eta dt/m* (k_e the elastic stiffness), make its two principal
+    eigenvalues those of the exact flow, exp((-gamma +- i omega_d) dt),
+    less velocity Verlet's own frequency error (the part of the weights
+    that remains at b = 0), so that e = 1 keeps velocity Verlet's force;
+    the series to third order in dt (the fifth changes e by less than
+    0.06 % at collisionTimeRatio 20).
+    Both speeds vanish at rest: a contact that carries a steady load is
+    exactly as stiff as requested. The others, a few per contact:
+    - The first steps of a contact (new, approaching, overlap delta
+      < 1.5 v dt: it began at sigma = delta/v before the step's centre).
+      Linear law: the first three steps take the forces that put the
+      overlaps of the next three steps on the two-body solution from the
+      onset; the map then continues it (the third step's force is the
+      two-body solution's, which makes the map's state its own). Hertz:
+      the first step gives the impulse of the two-body solution from the
+      onset to t_n + h, plus m* eps/dt, eps the overlap the bodies gained
+      in [t_n - sigma, t_n] without force (the excess of v sigma over the
+      two-body overlap), and sets the second step's force: the two-body
+      impulse over [t_n + h, t_n + 3h], less m* eps/dt, and less
+      eta eps/(2 dt), the dashpot's response to the half of eps/dt that
+      the third step's predicted velocity carries.
+    - The end of a contact. Linear law: the two-body solution through the
+      last two overlaps gives the time at which the force vanishes; when
+      that is within the step, the step's force puts the next overlap on
+      that solution and the next step's force gives its final speed (one
+      step when the bodies will be apart at the next step). Hertz, and
+      a linear contact without a previous overlap: the mean over the step
+      of the force linearised in time, cut at zero and where q = f_e/eta
+      + v (linearised) vanishes; when the bodies will be apart at the
+      next step, the mean extends to t_n + 3h.
     Undamped contacts (e = 1) keep velocity Verlet's sampling throughout:
     it is symplectic, conserves energy over many contacts, and its
     restitution is 1 within 0.05 % at 20 steps per collision time.
@@ -107,17 +117,23 @@ protected:
         const scalar dt
     );
 
-    //- Whether a step is an ordinary one: in contact at the last step and
+    //- Whether a step is an ordinary one: in contact at the last step,
     //- the force fu above half its elastic part fe (far from its end,
-    //- where the dashpot's pull cancels the spring)
+    //- where the dashpot's pull cancels the spring) and not vanishing
+    //- within 3/2 steps at the spring's rate ke v
     static inline bool ordinaryStep
     (
         const contactHistory& h,
         const scalar fu,
-        const scalar fe
+        const scalar fe,
+        const scalar ke,
+        const scalar v,
+        const scalar dt
     )
     {
-        return h.state == contactHistory::inContact && fu + fu > fe;
+        return
+            h.state == contactHistory::inContact && fu + fu > fe
+         && fu + 1.5*dt*ke*v > 0;
     }
 
     //- Whether the contact began within the last step: new, approaching,
@@ -135,22 +151,35 @@ protected:
          && g.vn > 0 && g.delta < 1.5*g.vn*dt;
     }
 
-    //- Force of an ordinary step from the force fu [N] at the current
-    //- overlap and predicted velocity v [m/s], the elastic stiffness ke
-    //- [N/m] and the damping eta [kg/s]: the dashpot corrected to second
-    //- order in dt for the spring's jerk (see the class description); fu
-    //- itself when undamped
+    //- Force of an ordinary step from the elastic force fe [N] and
+    //- stiffness ke [N/m] at the overlap delta [m], the predicted speed
+    //- v [m/s] and the damping eta [kg/s] (fe when undamped): with
+    //- a = ke dt^2/m*, b = eta dt/m* and the last step's mean speed v_h
+    //- from the overlap the history keeps (v when it has none), the
+    //- dashpot eta (w_v v + w_h v_h), w_v = 1 - 5b/6 - a/12 + b^2/3,
+    //- w_h = 5b/6 - a/3 - b^2/3 (the matched weights to third order in
+    //- dt, see the class description). Keeps delta for the next step
     static inline scalar ordinaryForce
     (
-        const scalar fu,
+        const scalar fe,
         const scalar v,
         const scalar ke,
         const scalar eta,
         const scalar m,
-        const scalar dt
+        const scalar dt,
+        const scalar delta,
+        contactHistory& h
     )
     {
-        return fu - (13.0/24.0)*dt*dt*(ke*eta*v)/m;
+        // In units of a step: v dt and the last step's change of overlap
+        const scalar vdt = v*dt;
+        const scalar dd = h.dv > 0 ? delta - h.dv : vdt;
+        h.dv = delta;
+        const scalar im = 1/m, q = eta*im;
+        const scalar corr =
+            q*(q*dt*(1.0/3.0) - 5.0/6.0)*(vdt - dd)
+          - ke*im*dt*(vdt + 4*dd)*(1.0/12.0);
+        return max(fe + eta*(v + corr), scalar(0));
     }
 
     //- The first step's force from the two-body impulses J from the
@@ -171,8 +200,9 @@ protected:
         normalResult& r
     );
 
-    //- Any other step that is not ordinary: elastic force fe [N] and its
-    //- derivative ke [N/m], damping coefficient eta [kg/s] and its
+    //- Any other step that is not ordinary (the force a previous step set,
+    //- the linearised end, or an ordinary force): elastic force fe [N]
+    //- and its derivative ke [N/m], damping coefficient eta [kg/s] and its
     //- derivative etaD [kg/s/m] at the current overlap
     static void otherStep
     (

@@ -116,10 +116,11 @@ public:
         const scalar cn = C*std::sqrt(sd);
         const scalar fe = K*g.delta*sd;
         const scalar fu = fe + cn*g.vn;
-        if (ordinaryStep(h, fu, fe))
+        const scalar ke = 1.5*K*sd;
+        if (ordinaryStep(h, fu, fe, ke, g.vn, dt))
         {
             const scalar f =
-                ordinaryForce(fu, g.vn, 1.5*K*sd, cn, g.mEff, dt);
+                ordinaryForce(fe, g.vn, ke, cn, g.mEff, dt, g.delta, h);
             r = {f, f, 8*c.Gstar*std::sqrt(g.rEff*g.delta), c.etaTRatio*cn};
             return;
         }

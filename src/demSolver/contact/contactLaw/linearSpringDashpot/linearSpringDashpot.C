@@ -117,6 +117,140 @@ Foam::scalar Foam::dem::linearSpringDashpot::dampingRatio(const scalar e)
 }
 
 
+Foam::scalar Foam::dem::linearSpringDashpot::forceZero
+(
+    const scalar gamma,
+    const scalar w0,
+    const scalar F0,
+    const scalar q
+)
+{
+    // F(s) exp(gamma s) = F0 C + q S, C and S the cosine and sine (over w)
+    // of w = sqrt(w0^2 - gamma^2) or their hyperbolic forms; F0 > 0
+    const scalar w2 = w0*w0 - gamma*gamma;
+    if (std::abs(w2) < 1e-12*w0*w0)
+    {
+        return q < 0 ? -F0/q : GREAT;
+    }
+    if (w2 > 0)
+    {
+        const scalar w = std::sqrt(w2);
+        return std::atan2(F0*w, -q)/w;
+    }
+    const scalar w = std::sqrt(-w2);
+    if (q >= 0 || F0*w >= -q)
+    {
+        return GREAT;
+    }
+    return std::atanh(-F0*w/q)/w;
+}
+
+
+void Foam::dem::linearSpringDashpot::onsetSteps
+(
+    const contactGeometry& g,
+    contactHistory& h,
+    const scalar eta,
+    const scalar k,
+    const scalar dt,
+    scalar& f
+)
+{
+    const scalar m = g.mEff, gamma = 0.5*eta/m, w0 = std::sqrt(k/m);
+    const scalar c = m/(dt*dt);
+    scalar d1, d2, d3, u;
+    if (h.state == contactHistory::newContact)
+    {
+        // First step: the next overlap on the two-body solution from the
+        // onset sigma before this step, unless the second step's force
+        // would then pull (a strongly damped contact that began about a
+        // step ago): then the overlap after next, with no second force
+        // (kept as -sigma)
+        const scalar v = g.vn, sigma = g.delta/v;
+        onsetMotion(gamma, w0, sigma + dt, d1, u);
+        onsetMotion(gamma, w0, sigma + 2*dt, d2, u);
+        h.state = contactHistory::firstStepDone;
+        if (2*d1 - sigma - d2 >= 0)
+        {
+            f = c*(g.delta + v*dt - v*d1);
+            h.dv = sigma;
+        }
+        else
+        {
+            f = 0.5*c*(g.delta + 2*v*dt - v*d2);
+            h.dv = -sigma;
+        }
+        return;
+    }
+    // Second step: the impact speed from this overlap; the force that
+    // puts the next overlap on the solution, and sets the third step's,
+    // the solution's own (its second difference)
+    const scalar sigma = mag(h.dv);
+    onsetMotion(gamma, w0, sigma + dt, d1, u);
+    onsetMotion(gamma, w0, sigma + 2*dt, d2, u);
+    onsetMotion(gamma, w0, sigma + 3*dt, d3, u);
+    h.state = contactHistory::secondStepDone;
+    if (h.dv > 0)
+    {
+        const scalar v = g.delta/d1;
+        f = c*(2*g.delta - v*sigma - v*d2);
+        h.dv = max(c*v*(2*d2 - d1 - d3), scalar(0))*dt/m;
+    }
+    else
+    {
+        // This overlap is halfway between the first's and the next
+        const scalar v = 2*g.delta/(sigma + d2);
+        f = 0;
+        h.dv = max(c*(v*d2 + g.delta - v*sigma - v*d3), scalar(0))*dt/m;
+    }
+}
+
+
+Foam::scalar Foam::dem::linearSpringDashpot::endStep
+(
+    const contactGeometry& g,
+    contactHistory& h,
+    const scalar eta,
+    const scalar k,
+    const scalar dt
+)
+{
+    // The two-body solution through the last two overlaps: its speed u0
+    // now, from the overlap a step before, and its force F0
+    const scalar m = g.mEff, gamma = 0.5*eta/m, w0 = std::sqrt(k/m);
+    const scalar delta = g.delta, last = h.dv, vh = (delta - last)/dt;
+    scalar S, Su;
+    onsetMotion(gamma, w0, -dt, S, Su);
+    const scalar u0 = (last - delta*(Su + 2*gamma*S))/S;
+    const scalar F0 = k*delta + eta*u0;
+    if (F0 <= 0)
+    {
+        h.dv = delta;
+        return 0;
+    }
+    // Its force vanishes after te (F obeys the same equation, with
+    // dF/dt = k u0 - eta F0/m)
+    const scalar te = forceZero(gamma, w0, F0, F0*gamma + k*u0 - eta*F0/m);
+    if (te >= dt)
+    {
+        return ordinaryForce(k*delta, g.vn, k, eta, m, dt, delta, h);
+    }
+    onsetMotion(gamma, w0, te, S, Su);
+    const scalar ue = u0*Su - delta*w0*w0*S;
+    const scalar xNext = delta*(Su + 2*gamma*S) + u0*S + ue*(dt - te);
+    h.dv = delta;
+    if (xNext <= 0)
+    {
+        // Apart at the next step: the final speed now
+        return m*(vh - ue)/dt;
+    }
+    const scalar vNext = (xNext - delta)/dt;
+    h.state = contactHistory::lastStepDue;
+    h.dv = max(vNext - ue, scalar(0));
+    return m*(vh - vNext)/dt;
+}
+
+
 void Foam::dem::linearSpringDashpot::otherLinearStep
 (
     const contactGeometry& g,
@@ -128,25 +262,26 @@ void Foam::dem::linearSpringDashpot::otherLinearStep
 {
     const scalar etaN = c.damping*std::sqrt(g.mEff);
     const scalar etaT = c.etaTRatio*etaN;
-    if (etaN <= 0 || !startsInStep(g, h, dt))
+    scalar f = 0;
+    if
+    (
+        etaN > 0
+     && (startsInStep(g, h, dt) || h.state == contactHistory::firstStepDone)
+    )
+    {
+        onsetSteps(g, h, etaN, c.kn, dt, f);
+    }
+    else if (etaN > 0 && h.state == contactHistory::inContact && h.dv > 0)
+    {
+        f = endStep(g, h, etaN, c.kn, dt);
+    }
+    else
     {
         otherStep(g, h, c.kn*g.delta, c.kn, etaN, 0, dt, c.kt, etaT, r);
         return;
     }
-    const scalar v = g.vn, m = g.mEff;
-    const scalar gamma = 0.5*etaN/m, w0 = std::sqrt(c.kn/m);
-    const scalar sigma = g.delta/v;
-    // Speeds at the first step's end and the second's, overlap at the
-    // first step's centre (per unit impact speed)
-    scalar d, u, u1, u2;
-    onsetMotion(gamma, w0, sigma + 0.5*dt, d, u1);
-    onsetMotion(gamma, w0, sigma + 1.5*dt, d, u2);
-    onsetMotion(gamma, w0, sigma, d, u);
-    firstStep
-    (
-        g, h, m*v*(1 - u1), m*v*(u1 - u2), g.delta - v*d, etaN, dt, c.kt,
-        etaT, r
-    );
+    f = max(f, scalar(0));
+    r = {f, f, c.kt, etaT};
 }
 
 

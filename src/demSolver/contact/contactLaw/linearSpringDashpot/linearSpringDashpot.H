@@ -30,10 +30,12 @@ Description
     \f$ 2\zeta\sqrt{k_n} \f$, so that \f$ \eta_n \f$ is its product
     with \f$ \sqrt{m^*} \f$.
 
-    The first step of a contact, and the second step's force that it
-    sets, use the closed-form two-body solution from the onset,
+    The first three steps of a contact use the closed-form two-body
+    solution from the onset,
     \f$ \delta = v_0 e^{-\gamma s} \sin(\omega s)/\omega \f$,
-    \f$ \gamma = \eta_n/2m^* \f$ (see contactLaw).
+    \f$ \gamma = \eta_n/2m^* \f$, and the step in which the force
+    vanishes the same solution through the last two overlaps (see
+    contactLaw).
 
     Materials need kn [N/m] (and optionally kt or ktRatio).
 
@@ -75,6 +77,41 @@ class linearSpringDashpot
         const scalar dt,
         normalResult& r
     ) const;
+
+    //- Time after which F0 C(s) + q S(s) vanishes, C and S the free
+    //- motions from (1, 0) and (0, 1) divided by exp(-gamma s) (GREAT:
+    //- never), F0 > 0
+    static scalar forceZero
+    (
+        const scalar gamma,
+        const scalar w0,
+        const scalar F0,
+        const scalar q
+    );
+
+    //- Force f [N] of the first or second step of a contact (the second
+    //- sets the third's) from the two-body solution, eta [kg/s], k [N/m]
+    static void onsetSteps
+    (
+        const contactGeometry& g,
+        contactHistory& h,
+        const scalar eta,
+        const scalar k,
+        const scalar dt,
+        scalar& f
+    );
+
+    //- Force [N] of a damped step in contact that is not ordinary, from
+    //- the two-body solution through the last two overlaps (see
+    //- contactLaw)
+    static scalar endStep
+    (
+        const contactGeometry& g,
+        contactHistory& h,
+        const scalar eta,
+        const scalar k,
+        const scalar dt
+    );
 
 public:
 
@@ -125,9 +162,10 @@ public:
         const scalar etaN = c.damping*std::sqrt(g.mEff);
         const scalar fe = c.kn*g.delta;
         const scalar fu = fe + etaN*g.vn;
-        if (ordinaryStep(h, fu, fe))
+        if (ordinaryStep(h, fu, fe, c.kn, g.vn, dt))
         {
-            const scalar f = ordinaryForce(fu, g.vn, c.kn, etaN, g.mEff, dt);
+            const scalar f =
+                ordinaryForce(fe, g.vn, c.kn, etaN, g.mEff, dt, g.delta, h);
             r = {f, f, c.kt, c.etaTRatio*etaN};
             return;
         }
