@@ -69,6 +69,36 @@ class hertzMindlin
     scalar etaTRatio_;
     scalar impactVelocity_;
 
+    //- Force of an ordinary step (see contactLaw::ordinaryForce, the same
+    //- arguments): the spring's term of the linear law's weights replaced
+    //- by -13/24 a v (the lag of the predicted speed behind the step's
+    //- centre, and the step's mean, for the spring's jerk alone) and the
+    //- dashpot's own term at half its weight. The weights derive for a
+    //- constant stiffness and damping; these two are the ones that keep
+    //- the phase-swept restitution within 0.4 % at collisionTimeRatio 20
+    //- (the full weights: 1.3 %, e = 0.1). Keeps delta for the next step
+    static inline scalar ordinaryHertzForce
+    (
+        const scalar fe,
+        const scalar v,
+        const scalar ke,
+        const scalar eta,
+        const scalar m,
+        const scalar dt,
+        const scalar delta,
+        contactHistory& h
+    )
+    {
+        const scalar vdt = v*dt;
+        const scalar dd = h.dv > 0 ? delta - h.dv : vdt;
+        h.dv = delta;
+        const scalar im = 1/m, q = eta*im;
+        const scalar corr =
+            0.5*q*(q*dt*(1.0/3.0) - 5.0/6.0)*(vdt - dd)
+          - (13.0/24.0)*ke*im*dt*vdt;
+        return max(fe + eta*(v + corr), scalar(0));
+    }
+
 public:
 
     TypeName("hertzMindlin");
@@ -120,7 +150,7 @@ public:
         if (ordinaryStep(h, fu, fe, ke, g.vn, dt))
         {
             const scalar f =
-                ordinaryForce(fe, g.vn, ke, cn, g.mEff, dt, g.delta, h);
+                ordinaryHertzForce(fe, g.vn, ke, cn, g.mEff, dt, g.delta, h);
             r = {f, f, 8*c.Gstar*std::sqrt(g.rEff*g.delta), c.etaTRatio*cn};
             return;
         }
