@@ -2,7 +2,8 @@
 // within a step (the first overlap 2 + k/16 steps after the start, k = 0
 // ... 15): the measured restitution equals the requested e, and the
 // linear law's overlap duration equals the analytic one (tolerances in
-// phaseSwept), for both laws,
+// phaseSwept, what the laws guarantee, doc/demProperties.md), for both
+// laws,
 // equal spheres, size ratio 3, size ratio 5 with two phases, and a wall, at
 // 20 and 50 steps per collision time of that contact (the law's
 // collisionTime of the pair's effective mass and radius).
@@ -148,16 +149,19 @@ TEST_P(restitution, phaseSwept)
     const bool linear = c.law == "linearSpringDashpot";
     for (const double ratio : {20.0, 50.0})
     {
-        // Worst relative errors of e over the phases (both laws): for
-        // e >= 0.3 0.1 % at ratio 50 and 0.25 % at ratio 20; for e = 0.1
-        // (a contact of a few steps, the force of its first ones changing
-        // most within a step) 0.5 % at ratio 50 and 1.5 % at ratio 20.
-        // Linear law's overlap duration: 0.5 %, but 3 % for e = 0.1 at
-        // ratio 20
+        // Worst relative errors of e over the phases (measured, then the
+        // tolerance): linear law 0.09 % at ratio 20 (0.15 %) and 0.01 %
+        // at ratio 50 (0.03 %) for every e; Hertz 0.39 % for e = 0.1 and
+        // 0.12 % for e >= 0.3 at ratio 20 (0.5 %, 0.2 %), 0.05 % and
+        // 0.03 % at ratio 50 (0.1 %, 0.05 %). Linear law's overlap
+        // duration: 0.11 % at ratio 20 (0.2 %), 0.02 % at ratio 50
+        // (0.03 %)
         const bool low = c.e < 0.3;
         const double eTol =
-            ratio > 20 ? (low ? 0.005 : 0.001) : (low ? 0.015 : 0.0025);
-        const double tTol = (ratio > 20 || !low) ? 0.005 : 0.03;
+            linear
+          ? (ratio > 20 ? 0.0003 : 0.0015)
+          : (ratio > 20 ? (low ? 0.001 : 0.0005) : (low ? 0.005 : 0.002));
+        const double tTol = ratio > 20 ? 0.0003 : 0.002;
         for (int k = 0; k < 4; ++k)
         {
             const body& b = geometries[k];

@@ -70,17 +70,22 @@ TEST(obliqueImpact, waltonSliding)
 
 TEST(staticOverlap, sphereOnPlane)
 {
+    // At rest the dashpot's speeds (predicted and the last step's) vanish:
+    // the overlap is m g/kn to 0.01 %, also at e = 0.1 (zeta > 1)
     const double d = 2e-3;
-    auto cloud = makeCloud
-    (
-        materials("linearSpringDashpot", 0.3, 0.3) + floorWall,
-        vector(0, 0, -9.81)
-    );
-    cloud->addParticle(vector(0, 0, 0.5*d), Zero, d, 0);
-    while (cloud->time() < 0.2) cloud->step();
-    const dem::particleStore& p = cloud->particles();
-    const double ref = p.m()[0]*9.81/1000;
-    EXPECT_NEAR(0.5*d - p.x()[0].z(), ref, 0.005*ref);
+    for (const double e : {0.1, 0.3})
+    {
+        auto cloud = makeCloud
+        (
+            materials("linearSpringDashpot", e, 0.3) + floorWall,
+            vector(0, 0, -9.81)
+        );
+        cloud->addParticle(vector(0, 0, 0.5*d), Zero, d, 0);
+        while (cloud->time() < 0.2) cloud->step();
+        const dem::particleStore& p = cloud->particles();
+        const double ref = p.m()[0]*9.81/1000;
+        EXPECT_NEAR(0.5*d - p.x()[0].z(), ref, 1e-4*ref) << "e " << e;
+    }
 }
 
 
