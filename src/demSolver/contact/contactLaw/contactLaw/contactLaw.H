@@ -35,8 +35,8 @@ Description
     eigenvalues those of the exact flow, exp((-gamma +- i omega_d) dt),
     less velocity Verlet's own frequency error (the part of the weights
     that remains at b = 0), so that e = 1 keeps velocity Verlet's force;
-    the series to third order in dt (the fifth changes e by less than
-    0.06 % at collisionTimeRatio 20).
+    the series to second order in b and first in a (the terms of the
+    third order change e by less than 0.1 % at collisionTimeRatio 20).
     Both speeds vanish at rest: a contact that carries a steady load is
     exactly as stiff as requested. The others, a few per contact:
     - The first steps of a contact (new, approaching, overlap delta
@@ -156,9 +156,9 @@ protected:
     //- v [m/s] and the damping eta [kg/s] (fe when undamped): with
     //- a = ke dt^2/m*, b = eta dt/m* and the last step's mean speed v_h
     //- from the overlap the history keeps (v when it has none), the
-    //- dashpot eta (w_v v + w_h v_h), w_v = 1 - 5b/6 - a/12 + b^2/3,
-    //- w_h = 5b/6 - a/3 - b^2/3 (the matched weights to third order in
-    //- dt, see the class description). Keeps delta for the next step
+    //- dashpot eta (v (1 - 5a/12) + 5b/6 (v_h - v)), the matched weights
+    //- of the class description to second order in b and first in a.
+    //- Keeps delta for the next step
     static inline scalar ordinaryForce
     (
         const scalar fe,
@@ -171,15 +171,15 @@ protected:
         contactHistory& h
     )
     {
-        // In units of a step: v dt and the last step's change of overlap
+        // In units of a step: v dt and (v_h - v) dt
         const scalar vdt = v*dt;
-        const scalar dd = h.dv > 0 ? delta - h.dv : vdt;
+        const scalar dd = (h.dv > 0 ? delta - h.dv : vdt) - vdt;
         h.dv = delta;
-        const scalar im = 1/m, q = eta*im;
-        const scalar corr =
-            q*(q*dt*(1.0/3.0) - 5.0/6.0)*(vdt - dd)
-          - ke*im*dt*(vdt + 4*dd)*(1.0/12.0);
-        return max(fe + eta*(v + corr), scalar(0));
+        return max
+        (
+            fe + eta*(v + ((5.0/6.0)*eta*dd - (5.0/12.0)*ke*dt*vdt)/m),
+            scalar(0)
+        );
     }
 
     //- The first step's force from the two-body impulses J from the

@@ -90,13 +90,13 @@ class hertzMindlin
     )
     {
         const scalar vdt = v*dt;
-        const scalar dd = h.dv > 0 ? delta - h.dv : vdt;
+        const scalar dd = (h.dv > 0 ? delta - h.dv : vdt) - vdt;
         h.dv = delta;
-        const scalar im = 1/m, q = eta*im;
-        const scalar corr =
-            0.5*q*(q*dt*(1.0/3.0) - 5.0/6.0)*(vdt - dd)
-          - (13.0/24.0)*ke*im*dt*vdt;
-        return max(fe + eta*(v + corr), scalar(0));
+        return max
+        (
+            fe + eta*(v + ((5.0/12.0)*eta*dd - (13.0/24.0)*ke*dt*vdt)/m),
+            scalar(0)
+        );
     }
 
 public:
