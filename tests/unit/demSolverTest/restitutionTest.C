@@ -150,18 +150,18 @@ TEST_P(restitution, phaseSwept)
     for (const double ratio : {20.0, 50.0})
     {
         // Worst relative errors of e over the phases (measured, then the
-        // tolerance): linear law 0.09 % at ratio 20 (0.15 %) and 0.01 %
-        // at ratio 50 (0.03 %) for every e; Hertz 0.39 % for e = 0.1 and
-        // 0.12 % for e >= 0.3 at ratio 20 (0.5 %, 0.2 %), 0.05 % and
-        // 0.03 % at ratio 50 (0.1 %, 0.05 %). Linear law's overlap
-        // duration: 0.11 % at ratio 20 (0.2 %), 0.02 % at ratio 50
-        // (0.03 %)
+        // tolerance), ratio 20: linear 0.53 % for e = 0.1 (0.75 %) and
+        // 0.06 % for e >= 0.3 (0.1 %), Hertz 1.10 % and 0.16 % (1.5 %,
+        // 0.25 %); ratio 50: linear 0.41 % and 0.04 % (0.5 %, 0.05 %),
+        // Hertz 0.19 % and 0.03 % (0.25 %, 0.05 %). Linear law's overlap
+        // duration: 1.88 % for e = 0.1 at ratio 20 (2.5 %), else 0.33 %
+        // (0.4 %)
         const bool low = c.e < 0.3;
         const double eTol =
-            linear
-          ? (ratio > 20 ? 0.0003 : 0.0015)
-          : (ratio > 20 ? (low ? 0.001 : 0.0005) : (low ? 0.005 : 0.002));
-        const double tTol = ratio > 20 ? 0.0003 : 0.002;
+            ratio > 20
+          ? (low ? (linear ? 0.005 : 0.0025) : 0.0005)
+          : (low ? (linear ? 0.0075 : 0.015) : (linear ? 0.001 : 0.0025));
+        const double tTol = (ratio > 20 || !low) ? 0.004 : 0.025;
         for (int k = 0; k < 4; ++k)
         {
             const body& b = geometries[k];

@@ -15,7 +15,7 @@ Description
       step's force (linear law);
     - lastStepDue: the force vanishes within the last step; dv is the
       normal velocity change [m/s] of the step after it;
-    - inContact: dv is the overlap at the last step [m] (0: unknown).
+    - inContact: dv unused (0).
     Histories are kept by the cloud, keyed by the particles' global ids
     (and wall and feature for walls).
 \*---------------------------------------------------------------------------*/

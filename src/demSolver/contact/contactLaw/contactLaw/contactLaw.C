@@ -65,6 +65,7 @@ void Foam::dem::contactLaw::otherStep
     const scalar ke,
     const scalar eta,
     const scalar etaD,
+    const scalar lag,
     const scalar dt,
     const scalar kt,
     const scalar etaT,
@@ -78,7 +79,7 @@ void Foam::dem::contactLaw::otherStep
         // secondStepDone and lastStepDue of the linear law)
         const scalar f = m*h.dv/dt;
         h.state = contactHistory::inContact;
-        h.dv = g.delta;
+        h.dv = 0;
         r = {f, f, kt, etaT};
         return;
     }
@@ -95,7 +96,6 @@ void Foam::dem::contactLaw::otherStep
     {
         // Undamped: velocity Verlet's symplectic sampling (energy)
         f = max(fu, scalar(0));
-        h.dv = g.delta;
     }
     else if (last || fu <= mag(rate)*hs)
     {
@@ -109,11 +109,10 @@ void Foam::dem::contactLaw::otherStep
         else if (qRate > 0) lo = max(lo, -q/qRate);
         else if (q <= 0) hi = lo;
         f = clippedLinearImpulse(fu, rate, lo, hi, dt);
-        h.dv = g.delta;
     }
     else
     {
-        f = ordinaryForce(fe, v, ke, eta, m, dt, g.delta, h);
+        f = ordinaryForce(fu, v, ke, eta, m, dt, lag);
     }
     f = max(f, scalar(0));
     r = {f, f, kt, etaT};

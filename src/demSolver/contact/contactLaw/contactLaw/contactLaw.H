@@ -23,28 +23,40 @@ Description
 
     Integration over a step (h = dt/2; the force of step n acts on
     velocity Verlet's interval [t_n - h, t_n + h]). An ordinary step (in
-    contact at the last step, the force above half its elastic part and
-    not vanishing within 3/2 steps at the spring's rate) takes the law's
-    elastic force f_e at the current overlap plus the dashpot eta applied
-    to a weighted mean of two normal speeds (ordinaryForce): the predicted
-    one v, as velocity Verlet takes it, and the mean speed of the last
-    step v_h = (delta_n - delta_{n-1})/dt from the overlap the history
-    keeps. For an isolated linear contact the steps are then a linear map
-    of (delta_n, v_h, f_{n-1}); the weights, a series in a = k_e dt^2/m*
-    and b = eta dt/m* (k_e the elastic stiffness), make its two principal
-    eigenvalues those of the exact flow, exp((-gamma +- i omega_d) dt),
-    less velocity Verlet's own frequency error (the part of the weights
-    that remains at b = 0), so that e = 1 keeps velocity Verlet's force;
-    the series to second order in b and first in a (the terms of the
-    third order change e by less than 0.1 % at collisionTimeRatio 20).
-    Both speeds vanish at rest: a contact that carries a steady load is
-    exactly as stiff as requested. The others, a few per contact:
+    contact at the last step, the force above half its elastic part and,
+    linear law, not vanishing within 3/2 steps at the spring's rate)
+    takes the law's force fu = f_e + eta v at the current overlap and
+    predicted velocity v, as velocity Verlet does, with the dashpot
+    corrected for the lag of the prediction behind the step (ordinaryForce):
+    f_e + eta v (1 - lag k_e dt^2/m*), k_e the elastic stiffness. Hertz:
+    lag = 13/24 (the prediction lags the velocity at the step's centre by
+    dt^2 j/2, and the force's mean over the interval exceeds its centre
+    value by dt^2 eta j/24, with the spring's jerk j = -k_e v/m*). Linear
+    law: lag = 5/12, the term in a = k_e dt^2/m* of the weights that make
+    the map of an isolated contact's ordinary steps, (delta_n, v_h,
+    f_{n-1}), v_h the last step's mean speed, have the exact flow's
+    eigenvalues exp((-gamma +- i omega_d) dt) (less velocity Verlet's own
+    frequency error, so that e = 1 keeps velocity Verlet's force). Its
+    term in b = eta dt/m*, 5b/6 (v_h - v) (the dashpot's own lag), is not
+    taken: it needs v_h, the overlap of the last step kept in the history,
+    in every step and costs 5 % of a resting bed's step
+    (doc/performance.md); without it the linear law's e = 0.1 is within
+    0.53 % at collisionTimeRatio 20 instead of 0.12 %. The jerk of
+    the contact's own dashpot taken through its force would stiffen a
+    contact that carries a steady load (a resting bed) by 13/24 (eta
+    dt/m*)^2, 8 % for e = 0.1 at collisionTimeRatio 20; the speeds above
+    vanish at rest, so that a resting contact is exactly as stiff as
+    requested. The others, a few per contact:
     - The first steps of a contact (new, approaching, overlap delta
       < 1.5 v dt: it began at sigma = delta/v before the step's centre).
       Linear law: the first three steps take the forces that put the
       overlaps of the next three steps on the two-body solution from the
-      onset; the map then continues it (the third step's force is the
-      two-body solution's, which makes the map's state its own). Hertz:
+      onset (the third step's force is the solution's own second
+      difference, the state the ordinary steps' map continues); when the
+      second step's force would pull (a strongly damped contact that
+      began about a step before the first), the first step takes the
+      force that puts the overlap after next on the solution and the
+      second none. Hertz:
       the first step gives the impulse of the two-body solution from the
       onset to t_n + h, plus m* eps/dt, eps the overlap the bodies gained
       in [t_n - sigma, t_n] without force (the excess of v sigma over the
@@ -53,11 +65,14 @@ Description
       eta eps/(2 dt), the dashpot's response to the half of eps/dt that
       the third step's predicted velocity carries.
     - The end of a contact. Linear law: the two-body solution through the
-      last two overlaps gives the time at which the force vanishes; when
+      current overlap and the last one (from the predicted speed less the
+      half step of the contact's own force at the last step, that force
+      estimated from the current one and its rate) gives the time at
+      which the force vanishes; when
       that is within the step, the step's force puts the next overlap on
       that solution and the next step's force gives its final speed (one
-      step when the bodies will be apart at the next step). Hertz, and
-      a linear contact without a previous overlap: the mean over the step
+      step when the bodies will be apart at the next step). Hertz: the
+      mean over the step
       of the force linearised in time, cut at zero and where q = f_e/eta
       + v (linearised) vanishes; when the bodies will be apart at the
       next step, the mean extends to t_n + 3h.
@@ -117,10 +132,10 @@ protected:
         const scalar dt
     );
 
-    //- Whether a step is an ordinary one: in contact at the last step,
-    //- the force fu above half its elastic part fe (far from its end,
-    //- where the dashpot's pull cancels the spring) and not vanishing
-    //- within 3/2 steps at the spring's rate ke v
+    //- Whether a step of the linear law is an ordinary one: in contact at
+    //- the last step, the force fu above half its elastic part fe (far
+    //- from its end, where the dashpot's pull cancels the spring) and not
+    //- vanishing within 3/2 steps at the spring's rate ke v
     static inline bool ordinaryStep
     (
         const contactHistory& h,
@@ -151,35 +166,23 @@ protected:
          && g.vn > 0 && g.delta < 1.5*g.vn*dt;
     }
 
-    //- Force of an ordinary step from the elastic force fe [N] and
-    //- stiffness ke [N/m] at the overlap delta [m], the predicted speed
-    //- v [m/s] and the damping eta [kg/s] (fe when undamped): with
-    //- a = ke dt^2/m*, b = eta dt/m* and the last step's mean speed v_h
-    //- from the overlap the history keeps (v when it has none), the
-    //- dashpot eta (v (1 - 5a/12) + 5b/6 (v_h - v)), the matched weights
-    //- of the class description to second order in b and first in a.
-    //- Keeps delta for the next step
+    //- Force of an ordinary step from the force fu [N] at the current
+    //- overlap and predicted speed v [m/s], the elastic stiffness ke
+    //- [N/m], the damping eta [kg/s] and the lag coefficient of the
+    //- predicted speed: fu - lag eta v ke dt^2/m* (fu when undamped; see
+    //- the class description)
     static inline scalar ordinaryForce
     (
-        const scalar fe,
+        const scalar fu,
         const scalar v,
         const scalar ke,
         const scalar eta,
         const scalar m,
         const scalar dt,
-        const scalar delta,
-        contactHistory& h
+        const scalar lag
     )
     {
-        // In units of a step: v dt and (v_h - v) dt
-        const scalar vdt = v*dt;
-        const scalar dd = (h.dv > 0 ? delta - h.dv : vdt) - vdt;
-        h.dv = delta;
-        return max
-        (
-            fe + eta*(v + ((5.0/6.0)*eta*dd - (5.0/12.0)*ke*dt*vdt)/m),
-            scalar(0)
-        );
+        return fu - lag*dt*dt*(ke*eta*v)/m;
     }
 
     //- The first step's force from the two-body impulses J from the
@@ -203,7 +206,8 @@ protected:
     //- Any other step that is not ordinary (the force a previous step set,
     //- the linearised end, or an ordinary force): elastic force fe [N]
     //- and its derivative ke [N/m], damping coefficient eta [kg/s] and its
-    //- derivative etaD [kg/s/m] at the current overlap
+    //- derivative etaD [kg/s/m] at the current overlap, the law's lag
+    //- coefficient of ordinaryForce
     static void otherStep
     (
         const contactGeometry& g,
@@ -212,6 +216,7 @@ protected:
         const scalar ke,
         const scalar eta,
         const scalar etaD,
+        const scalar lag,
         const scalar dt,
         const scalar kt,
         const scalar etaT,

@@ -132,7 +132,8 @@ void Foam::dem::hertzMindlin::otherHertzStep
     {
         otherStep
         (
-            g, h, K*g.delta*sd, 1.5*K*sd, cn, 0.25*cn/g.delta, dt, kt, etaT, r
+            g, h, K*g.delta*sd, 1.5*K*sd, cn, 0.25*cn/g.delta, lag, dt, kt,
+            etaT, r
         );
         return;
     }

@@ -69,35 +69,8 @@ class hertzMindlin
     scalar etaTRatio_;
     scalar impactVelocity_;
 
-    //- Force of an ordinary step (see contactLaw::ordinaryForce, the same
-    //- arguments): the spring's term of the linear law's weights replaced
-    //- by -13/24 a v (the lag of the predicted speed behind the step's
-    //- centre, and the step's mean, for the spring's jerk alone) and the
-    //- dashpot's own term at half its weight. The weights derive for a
-    //- constant stiffness and damping; these two are the ones that keep
-    //- the phase-swept restitution within 0.4 % at collisionTimeRatio 20
-    //- (the full weights: 1.3 %, e = 0.1). Keeps delta for the next step
-    static inline scalar ordinaryHertzForce
-    (
-        const scalar fe,
-        const scalar v,
-        const scalar ke,
-        const scalar eta,
-        const scalar m,
-        const scalar dt,
-        const scalar delta,
-        contactHistory& h
-    )
-    {
-        const scalar vdt = v*dt;
-        const scalar dd = (h.dv > 0 ? delta - h.dv : vdt) - vdt;
-        h.dv = delta;
-        return max
-        (
-            fe + eta*(v + ((5.0/12.0)*eta*dd - (13.0/24.0)*ke*dt*vdt)/m),
-            scalar(0)
-        );
-    }
+    //- Lag coefficient of the ordinary steps' dashpot (see contactLaw)
+    static constexpr scalar lag = 13.0/24.0;
 
 public:
 
@@ -147,10 +120,9 @@ public:
         const scalar fe = K*g.delta*sd;
         const scalar fu = fe + cn*g.vn;
         const scalar ke = 1.5*K*sd;
-        if (ordinaryStep(h, fu, fe, ke, g.vn, dt))
+        if (h.state == contactHistory::inContact && fu + fu > fe)
         {
-            const scalar f =
-                ordinaryHertzForce(fe, g.vn, ke, cn, g.mEff, dt, g.delta, h);
+            const scalar f = ordinaryForce(fu, g.vn, ke, cn, g.mEff, dt, lag);
             r = {f, f, 8*c.Gstar*std::sqrt(g.rEff*g.delta), c.etaTRatio*cn};
             return;
         }

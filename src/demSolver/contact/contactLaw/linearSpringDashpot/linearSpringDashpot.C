@@ -215,17 +215,20 @@ Foam::scalar Foam::dem::linearSpringDashpot::endStep
     const scalar dt
 )
 {
-    // The two-body solution through the last two overlaps: its speed u0
-    // now, from the overlap a step before, and its force F0
+    // The two-body solution through this overlap and the last one: the
+    // last step's mean speed is the predicted one less the half step of
+    // the contact's own force at the last step (estimated from this one
+    // and its rate); its speed u0 now and its force F0
     const scalar m = g.mEff, gamma = 0.5*eta/m, w0 = std::sqrt(k/m);
-    const scalar delta = g.delta, last = h.dv, vh = (delta - last)/dt;
+    const scalar delta = g.delta, v = g.vn, fu = k*delta + eta*v;
+    const scalar fLast = max(fu - dt*(k*v - eta*fu/m), scalar(0));
+    const scalar vh = v + 0.5*dt*fLast/m, last = delta - vh*dt;
     scalar S, Su;
     onsetMotion(gamma, w0, -dt, S, Su);
     const scalar u0 = (last - delta*(Su + 2*gamma*S))/S;
     const scalar F0 = k*delta + eta*u0;
     if (F0 <= 0)
     {
-        h.dv = delta;
         return 0;
     }
     // Its force vanishes after te (F obeys the same equation, with
@@ -233,12 +236,11 @@ Foam::scalar Foam::dem::linearSpringDashpot::endStep
     const scalar te = forceZero(gamma, w0, F0, F0*gamma + k*u0 - eta*F0/m);
     if (te >= dt)
     {
-        return ordinaryForce(k*delta, g.vn, k, eta, m, dt, delta, h);
+        return ordinaryForce(fu, v, k, eta, m, dt, lag);
     }
     onsetMotion(gamma, w0, te, S, Su);
     const scalar ue = u0*Su - delta*w0*w0*S;
     const scalar xNext = delta*(Su + 2*gamma*S) + u0*S + ue*(dt - te);
-    h.dv = delta;
     if (xNext <= 0)
     {
         // Apart at the next step: the final speed now
@@ -271,13 +273,13 @@ void Foam::dem::linearSpringDashpot::otherLinearStep
     {
         onsetSteps(g, h, etaN, c.kn, dt, f);
     }
-    else if (etaN > 0 && h.state == contactHistory::inContact && h.dv > 0)
+    else if (etaN > 0 && h.state == contactHistory::inContact)
     {
         f = endStep(g, h, etaN, c.kn, dt);
     }
     else
     {
-        otherStep(g, h, c.kn*g.delta, c.kn, etaN, 0, dt, c.kt, etaT, r);
+        otherStep(g, h, c.kn*g.delta, c.kn, etaN, 0, lag, dt, c.kt, etaT, r);
         return;
     }
     f = max(f, scalar(0));

@@ -68,6 +68,9 @@ class linearSpringDashpot
 {
     scalar etaTRatio_;
 
+    //- Lag coefficient of the ordinary steps' dashpot (see contactLaw)
+    static constexpr scalar lag = 5.0/12.0;
+
     //- A step that is not ordinary (see contactLaw)
     void otherLinearStep
     (
@@ -102,7 +105,7 @@ class linearSpringDashpot
     );
 
     //- Force [N] of a damped step in contact that is not ordinary, from
-    //- the two-body solution through the last two overlaps (see
+    //- the two-body solution through this overlap and the last (see
     //- contactLaw)
     static scalar endStep
     (
@@ -165,7 +168,7 @@ public:
         if (ordinaryStep(h, fu, fe, c.kn, g.vn, dt))
         {
             const scalar f =
-                ordinaryForce(fe, g.vn, c.kn, etaN, g.mEff, dt, g.delta, h);
+                ordinaryForce(fu, g.vn, c.kn, etaN, g.mEff, dt, lag);
             r = {f, f, c.kt, c.etaTRatio*etaN};
             return;
         }
