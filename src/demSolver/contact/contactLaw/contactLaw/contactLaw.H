@@ -23,34 +23,59 @@ Description
 
     Integration over a step (h = dt/2; the force of step n acts on
     velocity Verlet's interval [t_n - h, t_n + h]). An ordinary step (in
-    contact at the last step, the force above half its elastic part) takes
-    the law's force fu = f_e + eta v at the current overlap and predicted
-    velocity v, as velocity Verlet does, with the dashpot corrected to
-    second order in dt (ordinaryForce): the prediction lags the velocity
-    at the step's centre by dt^2 j/2, and the mean of the force over the
-    interval exceeds its value at the centre by dt^2 eta j/24; with the
-    jerk of the spring's force, j = -k_e v/m* (k_e the elastic stiffness),
-    the force is f_e + eta v (1 - 13/24 k_e dt^2/m*), a dashpot 1.3 % weaker
-    at 20 steps per linear collision time. The jerk of the contact's own
-    dashpot is left out: it would take the contact's force as the bodies'
-    acceleration and so stiffen a contact that carries a steady load (a
-    resting bed) by 13/24 (eta dt/m*)^2, 8 % for e = 0.1 at
-    collisionTimeRatio 20. The others, a few per contact:
-    - The first step of a contact (new, approaching, overlap delta
-      < 1.5 v dt: it began at sigma = delta/v before the step's centre)
-      gives the impulse of the two-body solution from the onset to
-      t_n + h, plus m* eps/dt, eps the overlap the bodies gained in
-      [t_n - sigma, t_n] without force (the excess of v sigma over the
-      two-body overlap). It sets the second step's force (kept in the
-      history's dv as the velocity change it gives): the two-body impulse
-      over [t_n + h, t_n + 3h], less m* eps/dt, and less eta eps/(2 dt),
-      the dashpot's response to the half of eps/dt that the third step's
-      predicted velocity carries. Onset and position are then those of the
-      two-body solution, whatever the phase of the onset within the step.
-    - A step in which the force reaches zero (the end of a contact) takes
-      the mean over the step of the force linearised in time, cut at zero
-      and where q = f_e/eta + v (linearised) vanishes; when the bodies will
-      be apart at the next step, the mean extends to t_n + 3h.
+    contact at the last step, the force above half its elastic part and,
+    linear law, not vanishing within 3/2 steps at the spring's rate)
+    takes the law's force fu = f_e + eta v at the current overlap and
+    predicted velocity v, as velocity Verlet does, with the dashpot
+    corrected for the lag of the prediction behind the step (ordinaryForce):
+    f_e + eta v (1 - lag k_e dt^2/m*), k_e the elastic stiffness. Hertz:
+    lag = 13/24 (the prediction lags the velocity at the step's centre by
+    dt^2 j/2, and the force's mean over the interval exceeds its centre
+    value by dt^2 eta j/24, with the spring's jerk j = -k_e v/m*). Linear
+    law: lag = 5/12, the term in a = k_e dt^2/m* of the weights that make
+    the map of an isolated contact's ordinary steps, (delta_n, v_h,
+    f_{n-1}), v_h the last step's mean speed, have the exact flow's
+    eigenvalues exp((-gamma +- i omega_d) dt) (less velocity Verlet's own
+    frequency error, so that e = 1 keeps velocity Verlet's force). Its
+    term in b = eta dt/m*, 5b/6 (v_h - v) (the dashpot's own lag), is not
+    taken: it needs v_h, the overlap of the last step kept in the history,
+    in every step and costs 5 % of a resting bed's step
+    (doc/performance.md); without it the linear law's e = 0.1 is within
+    0.53 % at collisionTimeRatio 20 instead of 0.12 %. The jerk of
+    the contact's own dashpot taken through its force would stiffen a
+    contact that carries a steady load (a resting bed) by 13/24 (eta
+    dt/m*)^2, 8 % for e = 0.1 at collisionTimeRatio 20; the speeds above
+    vanish at rest, so that a resting contact is exactly as stiff as
+    requested. The others, a few per contact:
+    - The first steps of a contact (new, approaching, overlap delta
+      < 1.5 v dt: it began at sigma = delta/v before the step's centre).
+      Linear law: the first three steps take the forces that put the
+      overlaps of the next three steps on the two-body solution from the
+      onset (the third step's force is the solution's own second
+      difference, the state the ordinary steps' map continues); when the
+      second step's force would pull (a strongly damped contact that
+      began about a step before the first), the first step takes the
+      force that puts the overlap after next on the solution and the
+      second none. Hertz:
+      the first step gives the impulse of the two-body solution from the
+      onset to t_n + h, plus m* eps/dt, eps the overlap the bodies gained
+      in [t_n - sigma, t_n] without force (the excess of v sigma over the
+      two-body overlap), and sets the second step's force: the two-body
+      impulse over [t_n + h, t_n + 3h], less m* eps/dt, and less
+      eta eps/(2 dt), the dashpot's response to the half of eps/dt that
+      the third step's predicted velocity carries.
+    - The end of a contact. Linear law: the two-body solution through the
+      current overlap and the last one (from the predicted speed less the
+      half step of the contact's own force at the last step, that force
+      estimated from the current one and its rate) gives the time at
+      which the force vanishes; when
+      that is within the step, the step's force puts the next overlap on
+      that solution and the next step's force gives its final speed (one
+      step when the bodies will be apart at the next step). Hertz: the
+      mean over the step
+      of the force linearised in time, cut at zero and where q = f_e/eta
+      + v (linearised) vanishes; when the bodies will be apart at the
+      next step, the mean extends to t_n + 3h.
     Undamped contacts (e = 1) keep velocity Verlet's sampling throughout:
     it is symplectic, conserves energy over many contacts, and its
     restitution is 1 within 0.05 % at 20 steps per collision time.
@@ -107,17 +132,23 @@ protected:
         const scalar dt
     );
 
-    //- Whether a step is an ordinary one: in contact at the last step and
-    //- the force fu above half its elastic part fe (far from its end,
-    //- where the dashpot's pull cancels the spring)
+    //- Whether a step of the linear law is an ordinary one: in contact at
+    //- the last step, the force fu above half its elastic part fe (far
+    //- from its end, where the dashpot's pull cancels the spring) and not
+    //- vanishing within 3/2 steps at the spring's rate ke v
     static inline bool ordinaryStep
     (
         const contactHistory& h,
         const scalar fu,
-        const scalar fe
+        const scalar fe,
+        const scalar ke,
+        const scalar v,
+        const scalar dt
     )
     {
-        return h.state == contactHistory::inContact && fu + fu > fe;
+        return
+            h.state == contactHistory::inContact && fu + fu > fe
+         && fu + 1.5*dt*ke*v > 0;
     }
 
     //- Whether the contact began within the last step: new, approaching,
@@ -136,10 +167,10 @@ protected:
     }
 
     //- Force of an ordinary step from the force fu [N] at the current
-    //- overlap and predicted velocity v [m/s], the elastic stiffness ke
-    //- [N/m] and the damping eta [kg/s]: the dashpot corrected to second
-    //- order in dt for the spring's jerk (see the class description); fu
-    //- itself when undamped
+    //- overlap and predicted speed v [m/s], the elastic stiffness ke
+    //- [N/m], the damping eta [kg/s] and the lag coefficient of the
+    //- predicted speed: fu - lag eta v ke dt^2/m* (fu when undamped; see
+    //- the class description)
     static inline scalar ordinaryForce
     (
         const scalar fu,
@@ -147,10 +178,11 @@ protected:
         const scalar ke,
         const scalar eta,
         const scalar m,
-        const scalar dt
+        const scalar dt,
+        const scalar lag
     )
     {
-        return fu - (13.0/24.0)*dt*dt*(ke*eta*v)/m;
+        return fu - lag*dt*dt*(ke*eta*v)/m;
     }
 
     //- The first step's force from the two-body impulses J from the
@@ -171,9 +203,11 @@ protected:
         normalResult& r
     );
 
-    //- Any other step that is not ordinary: elastic force fe [N] and its
-    //- derivative ke [N/m], damping coefficient eta [kg/s] and its
-    //- derivative etaD [kg/s/m] at the current overlap
+    //- Any other step that is not ordinary (the force a previous step set,
+    //- the linearised end, or an ordinary force): elastic force fe [N]
+    //- and its derivative ke [N/m], damping coefficient eta [kg/s] and its
+    //- derivative etaD [kg/s/m] at the current overlap, the law's lag
+    //- coefficient of ordinaryForce
     static void otherStep
     (
         const contactGeometry& g,
@@ -182,6 +216,7 @@ protected:
         const scalar ke,
         const scalar eta,
         const scalar etaD,
+        const scalar lag,
         const scalar dt,
         const scalar kt,
         const scalar etaT,

@@ -69,6 +69,9 @@ class hertzMindlin
     scalar etaTRatio_;
     scalar impactVelocity_;
 
+    //- Lag coefficient of the ordinary steps' dashpot (see contactLaw)
+    static constexpr scalar lag = 13.0/24.0;
+
 public:
 
     TypeName("hertzMindlin");
@@ -116,10 +119,10 @@ public:
         const scalar cn = C*std::sqrt(sd);
         const scalar fe = K*g.delta*sd;
         const scalar fu = fe + cn*g.vn;
-        if (ordinaryStep(h, fu, fe))
+        const scalar ke = 1.5*K*sd;
+        if (h.state == contactHistory::inContact && fu + fu > fe)
         {
-            const scalar f =
-                ordinaryForce(fu, g.vn, 1.5*K*sd, cn, g.mEff, dt);
+            const scalar f = ordinaryForce(fu, g.vn, ke, cn, g.mEff, dt, lag);
             r = {f, f, 8*c.Gstar*std::sqrt(g.rEff*g.delta), c.etaTRatio*cn};
             return;
         }
