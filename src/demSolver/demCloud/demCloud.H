@@ -204,6 +204,9 @@ private:
     //- Wall histories by key, after a rebuild changed the indices
     historyMap wallCarry_;
 
+    //- Bytes of the last rebuild's history carry (transient)
+    size_t carryBytes_ = 0;
+
     //- Upper bound of any particle's displacement since the last build
     scalar displacementBound_;
 
@@ -494,6 +497,12 @@ public:
         //- builds from now on (integration and the rest: step minus these)
         void profile(const bool on = true) { profile_ = on; }
         const cpuTimes& cpuTime() const { return cpu_; }
+
+        //- Bytes held per structure (containers' capacities): the
+        //- particle fields, the lists, the contact histories, the wall
+        //- candidates and histories, the parallel buffers; "rebuild.*":
+        //- the transient peak of the last rebuild's history carry
+        memoryList memoryUsage() const;
 
         //- Elastic energy of the normal springs at the last force
         //- evaluation [J] (zero unless trackEnergy)

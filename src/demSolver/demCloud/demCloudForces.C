@@ -93,6 +93,17 @@ void removeSlot
     }
 }
 
+//- Bytes of a hash map: its nodes (next pointer, value, cached hash,
+//- rounded up to glibc's 16-byte chunks with their 8-byte header) and
+//- buckets
+template<class Map>
+size_t mapBytes(const Map& m)
+{
+    const size_t node =
+        sizeof(void*) + sizeof(typename Map::value_type) + sizeof(size_t);
+    return m.size()*((node + 8 + 15)/16*16) + m.bucket_count()*sizeof(void*);
+}
+
 //- CPU seconds of the calling thread
 double threadCpu()
 {
@@ -129,6 +140,7 @@ void Foam::dem::demCloud::rebuildLists()
 
     auto tComm = std::chrono::steady_clock::now();
     if (parallel()) migrateParticles(saved);
+    carryBytes_ = mapBytes(saved);
     double comm = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - tComm
@@ -667,4 +679,34 @@ void Foam::dem::demCloud::wallForcesT(const Law& law)
     wallHist_.swap(wallHistNew_);
     wallHistStart_.swap(wallHistStartNew_);
     wallCarry_.clear();
+}
+
+
+Foam::dem::memoryList Foam::dem::demCloud::memoryUsage() const
+{
+    memoryList m;
+    particles_.memoryUsage(m);
+    search_.memoryUsage(m);
+    m.push_back({"pairs.histories", capacityBytes(pairHist_)});
+    m.push_back({"pairs.ids", capacityBytes(savedId_)});
+    m.push_back
+    (
+        {"walls.candidates", capacityBytes(wallStart_) + capacityBytes(wallCand_)}
+    );
+    m.push_back
+    (
+        {
+            "walls.histories",
+            capacityBytes(wallHist_) + capacityBytes(wallHistNew_)
+          + capacityBytes(wallHistStart_) + capacityBytes(wallHistStartNew_)
+          + mapBytes(wallCarry_)
+        }
+    );
+    size_t buffers = 0;
+    for (const auto& v : ghostSend_) buffers += capacityBytes(v);
+    for (const auto& v : refreshOut_) buffers += capacityBytes(v);
+    for (const auto& v : refreshIn_) buffers += capacityBytes(v);
+    m.push_back({"parallel.buffers", buffers});
+    m.push_back({"rebuild.carry", carryBytes_});
+    return m;
 }

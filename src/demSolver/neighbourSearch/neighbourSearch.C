@@ -269,3 +269,14 @@ void Foam::dem::neighbourSearch::orientGhostPairs(const particleStore& p)
         }
     }
 }
+
+
+void Foam::dem::neighbourSearch::memoryUsage(memoryList& m) const
+{
+    size_t cells = capacityBytes(levels_);
+    for (const level& lv : levels_) cells += capacityBytes(lv.cells);
+    m.push_back({"search.pairs", capacityBytes(pairs_)});
+    m.push_back({"search.cells", cells});
+    m.push_back({"search.x0", capacityBytes(x0_)});
+    m.push_back({"search.levelOf", capacityBytes(levelOf_)});
+}

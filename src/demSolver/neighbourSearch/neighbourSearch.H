@@ -138,6 +138,9 @@ public:
     label nBuilds() const { return nBuilds_; }
     //- Candidates examined in the last build (distance tests)
     label nCandidates() const { return nCandidates_; }
+
+    //- Bytes of the lists ("search.<structure>"), appended to m
+    void memoryUsage(memoryList& m) const;
 };
 
 } // End namespace dem

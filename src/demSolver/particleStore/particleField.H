@@ -93,10 +93,13 @@ public:
     //- Bytes per element
     virtual size_t elementSize() const = 0;
     virtual size_t size() const = 0;
+    //- Elements allocated
+    virtual size_t capacity() const = 0;
 
     //- Append one default element
     virtual void pushDefault() = 0;
     virtual void resize(const size_t n) = 0;
+    virtual void reserve(const size_t n) = 0;
     //- Element to = element from
     virtual void copy(const label to, const label from) = 0;
     virtual void popBack() = 0;
@@ -162,9 +165,11 @@ public:
     int nComponents() const override { return fieldKindOf<Type>::nCmpt; }
     size_t elementSize() const override { return sizeof(Type); }
     size_t size() const override { return v_.size(); }
+    size_t capacity() const override { return v_.capacity(); }
 
     void pushDefault() override { v_.push_back(defaultElement()); }
     void resize(const size_t n) override { v_.resize(n, defaultElement()); }
+    void reserve(const size_t n) override { v_.reserve(n); }
     void copy(const label to, const label from) override { v_[to] = v_[from]; }
     void popBack() override { v_.pop_back(); }
     void permute(const labelList& order) override

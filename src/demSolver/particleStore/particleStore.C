@@ -171,6 +171,21 @@ void Foam::dem::particleStore::clearForces()
 }
 
 
+void Foam::dem::particleStore::reserve(const label n)
+{
+    for (const auto& f : fields_) f->reserve(n);
+}
+
+
+void Foam::dem::particleStore::memoryUsage(memoryList& m) const
+{
+    for (const auto& f : fields_)
+    {
+        m.push_back({"store." + f->name(), f->capacity()*f->elementSize()});
+    }
+}
+
+
 void Foam::dem::particleStore::resizeOwned(const label n)
 {
     nOwned_ = n;

@@ -40,6 +40,7 @@ SourceFiles
 #include <cstdint>
 #include <memory>
 #include "particleField.H"
+#include "memoryList.H"
 
 namespace Foam
 {
@@ -204,6 +205,10 @@ public:
         //- Set the id counter (restart)
         void setNextId(const idType next) { nextId_ = next; }
 
+        //- Room for n particles in every field (no reallocation while
+        //- adding up to n)
+        void reserve(const label n);
+
         //- Resize to n owned particles, no ghosts (new ones get the
         //- fields' defaults; a reader then sets the fields)
         void resizeOwned(const label n);
@@ -235,6 +240,9 @@ public:
         void unpackInto(const label i, const unsigned flags, const char*& pos);
 
     // Diagnostics
+
+        //- Bytes of each field ("store.<name>"), appended to m
+        void memoryUsage(memoryList& m) const;
 
         scalar totalMass() const;
         scalar kineticEnergy() const;

@@ -72,6 +72,7 @@ Usage
 #include <functional>
 #include <random>
 #include <unistd.h>
+#include <malloc.h>
 
 using namespace Foam;
 
@@ -99,6 +100,37 @@ double rssBytes()
     double pages = 0, rss = 0;
     f >> pages >> rss;
     return rss*sysconf(_SC_PAGESIZE);
+}
+
+//- Peak resident memory since the last resetPeakRss() [bytes] (VmHWM)
+double peakRssBytes()
+{
+    std::ifstream f("/proc/self/status");
+    std::string key;
+    double kB = 0;
+    while (f >> key)
+    {
+        if (key == "VmHWM:")
+        {
+            f >> kB;
+            break;
+        }
+    }
+    return 1024*kB;
+}
+
+//- Restart the peak of peakRssBytes() from the current resident memory
+void resetPeakRss()
+{
+    std::ofstream f("/proc/self/clear_refs");
+    f << "5" << std::endl;
+}
+
+//- Bytes the allocator has handed out and not had back (glibc)
+double heapInUseBytes()
+{
+    const struct mallinfo2 mi = mallinfo2();
+    return double(mi.uordblks) + double(mi.hblkhd);
 }
 
 double cpuSeconds()
@@ -406,6 +438,7 @@ int main(int argc, char* argv[])
     argList::addOption("settleGravity", "G", "gravity factor while settling, [1, 100] (5 poly, 1 else)");
     argList::addOption("settleRamp", "T", "time over which G g is ramped to g, (0, 1] s (0.01)");
     argList::addOption("settleCpu", "S", "settling CPU seconds after which it stops once at g (0: none)");
+    argList::addOption("write", "file", "write a checkpoint of the bed after the timed steps");
     argList args(argc, argv, false, false, false);
     const word bed = args.getOrDefault<word>("bed", "mono");
     const word basis = args.getOrDefault<word>("basis", "number");
@@ -572,6 +605,8 @@ int main(int argc, char* argv[])
         }
     }
     const double rss0 = rssBytes();
+    const double heap0 = heapInUseBytes();
+    resetPeakRss();
     const std::string walls =
         hopper ? hopperWalls(stl, bed == "hopper") : boxWalls(L);
     const label ratio = args.getOrDefault<label>("ratio", 20);
@@ -582,6 +617,7 @@ int main(int argc, char* argv[])
     dem::demCloud cloud(dict, vector(0, 0, -9.81));
     const dictionary packDict(IStringStream("file \"" + packing + "\";")());
     const label n0 = demCheckpoint::addPacking(packDict, cloud);
+    const double rssLoaded = rssBytes();
     dem::particleStore& p = cloud.particles();
     const scalar startSpeed = meanSpeed(p);
     const scalar startMassSpeed = massRmsSpeed(p);
@@ -613,6 +649,20 @@ int main(int argc, char* argv[])
     const scalar wall = clock.elapsedTime();
     const scalar cpu = cpuSeconds() - cpu0;
     const double bytes = (rssBytes() - rss0)/n0;
+    const double peakBytes = (peakRssBytes() - rss0)/n0;
+    const double loadedBytes = (rssLoaded - rss0)/n0;
+    const double heapBytes = (heapInUseBytes() - heap0)/n0;
+    // Per structure (containers' capacities); rebuild.*: transient
+    const dem::memoryList mem(cloud.memoryUsage());
+    double structBytes = 0;
+    OStringStream memLine, memTable;
+    for (const auto& e : mem)
+    {
+        const double b = double(e.second)/n0;
+        memLine << " mem." << e.first.c_str() << '=' << b;
+        if (e.first.compare(0, 8, "rebuild.") != 0) structBytes += b;
+        if (b >= 0.05) memTable << ' ' << e.first.c_str() << ' ' << b;
+    }
     const dem::demCloud::cpuTimes& ct = cloud.cpuTime();
     const label nNow = max(p.nOwned(), 1);
     const scalar pairsPer = scalar(cloud.search().nPairs())/nNow;
@@ -628,6 +678,10 @@ int main(int argc, char* argv[])
         << "demBench: " << scalar(particleSteps)/cpu
         << " particle-steps per CPU second (" << scalar(particleSteps)/wall
         << " per wall second), " << bytes << " bytes per particle" << nl
+        << "demBench: bytes per particle: resident " << bytes << " (after"
+        << " loading " << loadedBytes << ", peak " << peakBytes
+        << "), allocator in use " << heapBytes << ", engine structures "
+        << structBytes << ":" << memTable.str().c_str() << nl
         << "demBench: " << pairsPer << " listed pairs, " << contactsPer
         << " pair contacts (coordination), " << wallPer
         << " wall contacts per particle, "
@@ -636,6 +690,13 @@ int main(int argc, char* argv[])
         << 100*ct.walls/cpu << " %, lists " << 100*ct.lists/cpu
         << " %, integration and the rest "
         << 100*(cpu - ct.pairs - ct.walls - ct.lists)/cpu << " %" << endl;
+
+    if (args.found("write"))
+    {
+        const fileName out(args.get<fileName>("write").expand());
+        demCheckpoint::write(out, cloud, nullptr, dict);
+        Info<< "demBench: wrote " << out << endl;
+    }
 
     // One line for scripts
     std::cout
@@ -652,6 +713,11 @@ int main(int argc, char* argv[])
         << " particleStepsPerWallSecond=" << scalar(particleSteps)/wall
         << " cpuSeconds=" << cpu << " wallSeconds=" << wall
         << " bytesPerParticle=" << bytes
+        << " peakBytesPerParticle=" << peakBytes
+        << " loadedBytesPerParticle=" << loadedBytes
+        << " heapBytesPerParticle=" << heapBytes
+        << " structureBytesPerParticle=" << structBytes
+        << memLine.str().c_str()
         << " listedPairsPerParticle=" << pairsPer
         << " contactsPerParticle=" << contactsPer
         << " wallContactsPerParticle=" << wallPer
