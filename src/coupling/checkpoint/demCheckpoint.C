@@ -8,6 +8,7 @@
 #include "OSspecific.H"
 #include "Time.H"
 #include "foamVersion.H"
+#include <memory>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -831,6 +832,7 @@ void Foam::demCheckpoint::load
     if (p.size() != p.nOwned()) p.clearGhosts();
     if (!Pstream::parRun())
     {
+        p.reserve(p.size() + rows.nOwned());
         for (label i = 0; i < rows.nOwned(); ++i) p.addFrom(rows, i);
     }
     else
@@ -1141,8 +1143,10 @@ Foam::label Foam::demCheckpoint::addPacking
 )
 {
     const fileName file(dict.get<fileName>("file").expand());
-    // This processor's share of the rows (every row when serial)
-    const data d = readShare(file);
+    // This processor's share of the rows (every row when serial), freed
+    // before the cloud takes them (one copy at a time)
+    std::unique_ptr<data> share(new data(readShare(file)));
+    const data& d = *share;
     const vector offset(dict.getOrDefault<vector>("offset", Zero));
     const dem::materialTable& m = cloud.materials();
     wordList take;
@@ -1219,6 +1223,7 @@ Foam::label Foam::demCheckpoint::addPacking
         nAdded += nTaken[r];
     }
     dem::particleStore rows;
+    rows.reserve(label(taken.size()));
     for (size_t k = 0; k < taken.size(); ++k)
     {
         const label i = taken[k];
@@ -1235,10 +1240,12 @@ Foam::label Foam::demCheckpoint::addPacking
             m.density(ph), first + dem::particleStore::idType(k)
         );
     }
+    const scalar tFile = d.engine.time;
+    share.reset();
     load(rows, cloud, false);
     cloud.particles().setNextId(base + nAdded);
     Info<< "initialPacking: " << nAdded << " particles from " << file
-        << " (t = " << d.engine.time << " s)" << endl;
+        << " (t = " << tFile << " s)" << endl;
     return nAdded;
 }
 

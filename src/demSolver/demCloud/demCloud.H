@@ -46,9 +46,10 @@ Description
     prints both.
 
     Contact histories (contactHistory: the tangential spring and the
-    normal state of contactLaw) belong to contacts: pair histories are
-    keyed by the two global ids and carried across neighbour-list rebuilds and
-    particle reordering; wall histories are keyed by (id, wall, feature),
+    normal state of contactLaw) belong to contacts: pair histories, one
+    per contact (pairHistoryList), are keyed by the two global ids and
+    carried across neighbour-list rebuilds and particle reordering; wall
+    histories are keyed by (id, wall, feature),
     and a contact moving from one feature of a wall to the next (rolling
     across an edge of a triangulated wall) keeps its history.
 
@@ -79,6 +80,7 @@ SourceFiles
 #include "rollingModel.H"
 #include "wall.H"
 #include "neighbourSearch.H"
+#include "pairHistoryList.H"
 #include "cloudFunction.H"
 #include "particleForce.H"
 #include "processorDomain.H"
@@ -179,11 +181,8 @@ private:
     //- Smallest diameter of each phase (from the size distributions)
     std::vector<scalar> phaseMinD_;
 
-    //- Pair histories, aligned with the pair list
-    std::vector<contactHistory> pairHist_;
-
-    //- Global ids of the listed pairs (history transfer on rebuild)
-    std::vector<particleStore::idType> savedId_;
+    //- Pair histories: an entry per contact, an index per listed pair
+    pairHistoryList pairHist_;
 
     //- Wall candidates per particle (CSR): wall index and primitive
     std::vector<label> wallStart_;
@@ -203,9 +202,6 @@ private:
 
     //- Wall histories by key, after a rebuild changed the indices
     historyMap wallCarry_;
-
-    //- Bytes of the last rebuild's history carry (transient)
-    size_t carryBytes_ = 0;
 
     //- Upper bound of any particle's displacement since the last build
     scalar displacementBound_;
@@ -290,8 +286,9 @@ private:
         void kickWithForces(const scalar dt);
         //- Send the particles that left the subdomain to their new
         //- processors with the histories of their contacts (pairs: the
-        //- pair histories by ids, completed with the arrivals')
-        void migrateParticles(historyMap& pairs);
+        //- carried pair histories, keyed by ids, completed with the
+        //- arrivals')
+        void migrateParticles(std::vector<pairHistoryList::entry>& pairs);
         //- Copy the owned particles within interaction range of another
         //- subdomain there as ghosts
         void exchangeGhosts();
@@ -325,10 +322,13 @@ public:
         scalar time() const { return time_; }
         label stepIndex() const { return step_; }
         scalar maxOverlapRatio() const { return maxOverlapRatio_; }
-        const std::vector<contactHistory>& pairHistory() const
+        //- The history of listed pair k (a default one if it has none)
+        const contactHistory& pairHistory(const label k) const
         {
-            return pairHist_;
+            return pairHist_.history(k);
         }
+        //- The pair histories (an entry per contact)
+        const pairHistoryList& pairHistories() const { return pairHist_; }
         //- Number of particle-wall contacts with a history
         label nWallHistories() const { return label(wallHist_.size()); }
 
@@ -501,7 +501,7 @@ public:
         //- Bytes held per structure (containers' capacities): the
         //- particle fields, the lists, the contact histories, the wall
         //- candidates and histories, the parallel buffers; "rebuild.*":
-        //- the transient peak of the last rebuild's history carry
+        //- the transient bytes of the last rebuild's history carry
         memoryList memoryUsage() const;
 
         //- Elastic energy of the normal springs at the last force

@@ -119,17 +119,8 @@ void Foam::dem::demCloud::rebuildLists()
     const double cpu0 = profile_ ? threadCpu() : 0;
     particleStore& p = particles_;
 
-    // Save the active pair histories by global ids
-    historyMap saved;
-    {
-        for (label k = 0; k < label(pairHist_.size()); ++k)
-        {
-            if (pairHist_[k].active())
-            {
-                saved[{savedId_[2*k], savedId_[2*k + 1]}] = pairHist_[k];
-            }
-        }
-    }
+    // Keep the active pair histories, keyed by global ids
+    pairHist_.carry();
 
     // Wall histories by key: the indices are about to change. A carry
     // not yet consumed by a force evaluation (two builds in a row) is kept
@@ -139,8 +130,7 @@ void Foam::dem::demCloud::rebuildLists()
     wallHistStart_.clear();
 
     auto tComm = std::chrono::steady_clock::now();
-    if (parallel()) migrateParticles(saved);
-    carryBytes_ = mapBytes(saved);
+    if (parallel()) migrateParticles(pairHist_.carried());
     double comm = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - tComm
@@ -165,29 +155,9 @@ void Foam::dem::demCloud::rebuildLists()
     commTime_ += comm;
     search_.build(p);
     if (parallel()) search_.orientGhostPairs(p);
-    // After the reorder: it reallocates the arrays
-    const particleStore::idType* id = p.id();
-    const label nPairs = search_.nPairs();
-    const label* pr = search_.pairs();
-    pairHist_.assign(nPairs, contactHistory());
-    savedId_.resize(2*nPairs);
-    for (label k = 0; k < nPairs; ++k)
-    {
-        const particleStore::idType a = id[pr[2*k]], b = id[pr[2*k + 1]];
-        savedId_[2*k] = a;
-        savedId_[2*k + 1] = b;
-        if (!saved.empty())
-        {
-            auto it = saved.find({a, b});
-            if (it == saved.end()) it = saved.find({b, a});
-            if (it != saved.end())
-            {
-                // The spring is stored as seen from the first particle
-                pairHist_[k] = it->second;
-                if (it->first.a != a) pairHist_[k].xi = -it->second.xi;
-            }
-        }
-    }
+    // The carried histories to the new pairs (the spring as seen from a
+    // pair's first particle)
+    pairHist_.assign(search_.nPairs(), search_.pairs(), p.id());
     buildWallCandidates();
     displacementBound_ = 0;
     listValid_ = true;
@@ -203,13 +173,11 @@ void Foam::dem::demCloud::removeFromLists(const label i, const label last)
         last,
         [this](const label from, const label to)
         {
-            pairHist_[to] = pairHist_[from];
-            savedId_[2*to] = savedId_[2*from];
-            savedId_[2*to + 1] = savedId_[2*from + 1];
-        }
+            pairHist_.movePair(from, to);
+        },
+        [this](const label k) { pairHist_.dropPair(k); }
     );
     pairHist_.resize(search_.nPairs());
-    savedId_.resize(2*search_.nPairs());
     removeSlot(wallStart_, wallCand_, i);
     if (label(wallHistStart_.size()) == last + 2)
     {
@@ -253,14 +221,18 @@ Foam::dem::demCloud::engineState Foam::dem::demCloud::checkpointState() const
     // saved state does not depend on the processor count
     const label* pr = search_.pairs();
     const label nOwned = particles_.nOwned();
-    for (label k = 0; k < label(pairHist_.size()); ++k)
+    const label* slot = pairHist_.slots();
+    const pairHistoryList::entry* E = pairHist_.entries();
+    for (label k = 0; k < pairHist_.nPairs(); ++k)
     {
-        const contactHistory& h = pairHist_[k];
+        if (slot[k] < 0) continue;
+        const pairHistoryList::entry& e = E[slot[k]];
+        const contactHistory& h = e.h;
         if (h.active() && pr[2*k] < nOwned)
         {
-            const bool flip = savedId_[2*k] > savedId_[2*k + 1];
-            s.pairIds.push_back(savedId_[2*k + flip]);
-            s.pairIds.push_back(savedId_[2*k + !flip]);
+            const bool flip = e.a > e.b;
+            s.pairIds.push_back(flip ? e.b : e.a);
+            s.pairIds.push_back(flip ? e.a : e.b);
             s.pairXi.push_back(flip ? -h.xi : h.xi);
             s.pairState.push_back(h.state);
             s.pairDv.push_back(h.dv);
@@ -313,12 +285,17 @@ void Foam::dem::demCloud::restoreCheckpoint(const engineState& s)
     {
         return k < v.size() ? v[k] : 0;
     };
-    pairHist_.resize(s.pairXi.size());
+    std::vector<pairHistoryList::entry> pairs(s.pairXi.size());
     for (size_t k = 0; k < s.pairXi.size(); ++k)
     {
-        pairHist_[k] = {s.pairXi[k], at(s.pairDv, k), at(s.pairState, k)};
+        pairs[k] =
+        {
+            {s.pairXi[k], at(s.pairDv, k), at(s.pairState, k)},
+            s.pairIds[2*k],
+            s.pairIds[2*k + 1]
+        };
     }
-    savedId_ = s.pairIds;
+    pairHist_.setCarried(std::move(pairs));
     wallHist_.clear();
     wallHistStart_.clear();
     wallCarry_.clear();
@@ -447,8 +424,10 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
     const label* const __restrict__ ph = p.phase();
     vector* const __restrict__ f = p.f();
     vector* const __restrict__ t = p.t();
+    const particleStore::idType* const __restrict__ id = p.id();
     const label* const __restrict__ pr = search_.pairs();
-    contactHistory* const __restrict__ hist = pairHist_.data();
+    label* const __restrict__ slot = pairHist_.slots();
+    pairHistoryList::entry* hist = pairHist_.entries();
     const label nPairs = search_.nPairs();
     const bool rolling = !rolling_->inactive();
     const bool energy = trackEnergy_;
@@ -491,10 +470,23 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
         const vector dx = x[j] - xi;
         const scalar rj = 0.5*d[j];
         const scalar dist2 = magSqr(dx);
+        label e = slot[k];
         if (dist2 >= sqr(ri + rj))
         {
-            if (hist[k].active()) hist[k] = contactHistory();
+            // A contact that ended (a history kept while apart, as a law
+            // may leave it inactive, is kept)
+            if (e >= 0 && hist[e].h.active())
+            {
+                pairHist_.freeEntry(e);
+                slot[k] = -1;
+            }
             continue;
+        }
+        if (e < 0)
+        {
+            e = pairHist_.newEntry(id[i], id[j]);
+            slot[k] = e;
+            hist = pairHist_.entries();
         }
         const scalar dist = std::sqrt(dist2);
         g.setPair
@@ -502,7 +494,7 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
             xi, Ui, wi, ri, mi, x[j], U[j], w[j], rj, m[j], dx/dist, dist
         );
         const pairCoeffs& c = ci[ph[j]];
-        contactHistory& h = hist[k];
+        contactHistory& h = hist[e].h;
         lawCall<Law>::evaluate(law, g, c, h, dt, nr);
         const vector ft = tangentialSpring::force
         (
@@ -687,8 +679,11 @@ Foam::dem::memoryList Foam::dem::demCloud::memoryUsage() const
     memoryList m;
     particles_.memoryUsage(m);
     search_.memoryUsage(m);
-    m.push_back({"pairs.histories", capacityBytes(pairHist_)});
-    m.push_back({"pairs.ids", capacityBytes(savedId_)});
+    m.push_back({"pairs.slots", pairHist_.slotBytes()});
+    m.push_back
+    (
+        {"pairs.histories", pairHist_.entryBytes() + pairHist_.freeBytes()}
+    );
     m.push_back
     (
         {"walls.candidates", capacityBytes(wallStart_) + capacityBytes(wallCand_)}
@@ -707,6 +702,6 @@ Foam::dem::memoryList Foam::dem::demCloud::memoryUsage() const
     for (const auto& v : refreshOut_) buffers += capacityBytes(v);
     for (const auto& v : refreshIn_) buffers += capacityBytes(v);
     m.push_back({"parallel.buffers", buffers});
-    m.push_back({"rebuild.carry", carryBytes_});
+    m.push_back({"rebuild.carry", pairHist_.assignBytes()});
     return m;
 }

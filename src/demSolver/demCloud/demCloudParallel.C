@@ -225,7 +225,10 @@ Foam::scalar Foam::dem::demCloud::maxDiameter() const
 }
 
 
-void Foam::dem::demCloud::migrateParticles(historyMap& pairs)
+void Foam::dem::demCloud::migrateParticles
+(
+    std::vector<pairHistoryList::entry>& pairs
+)
 {
     particleStore& p = particles_;
     p.clearGhosts();
@@ -261,12 +264,12 @@ void Foam::dem::demCloud::migrateParticles(historyMap& pairs)
         if (q >= 0 && q != me) dest[p.id()[leave[k]]] = q;
     }
     std::vector<std::vector<std::pair<historyKey, contactHistory>>> pairOut(nProcs), wallOut(nProcs);
-    for (const auto& e : pairs)
+    for (const pairHistoryList::entry& e : pairs)
     {
-        for (const particleStore::idType id : {e.first.a, e.first.b})
+        for (const particleStore::idType id : {e.a, e.b})
         {
             auto it = dest.find(id);
-            if (it != dest.end()) pairOut[it->second].push_back({e.first, e.second});
+            if (it != dest.end()) pairOut[it->second].push_back({{e.a, e.b}, e.h});
         }
     }
     for (const auto& e : wallCarry_)
@@ -317,16 +320,24 @@ void Foam::dem::demCloud::migrateParticles(historyMap& pairs)
         const label n = byteExchange::take<label>(pos);
         for (label k = 0; k < n; ++k) p.unpackOwned(pos);
         nIn += n;
-        for (historyMap* map : {&pairs, &wallCarry_})
+        // Pair histories after this processor's (the last of a key is
+        // taken), keyed from the smaller id as the sender's carry is
+        const label np = byteExchange::take<label>(pos);
+        for (label k = 0; k < np; ++k)
         {
-            const label nh = byteExchange::take<label>(pos);
-            for (label k = 0; k < nh; ++k)
-            {
-                historyKey key;
-                key.a = byteExchange::take<particleStore::idType>(pos);
-                key.b = byteExchange::take<particleStore::idType>(pos);
-                (*map)[key] = byteExchange::take<contactHistory>(pos);
-            }
+            pairHistoryList::entry e;
+            e.a = byteExchange::take<particleStore::idType>(pos);
+            e.b = byteExchange::take<particleStore::idType>(pos);
+            e.h = byteExchange::take<contactHistory>(pos);
+            pairs.push_back(e);
+        }
+        const label nw = byteExchange::take<label>(pos);
+        for (label k = 0; k < nw; ++k)
+        {
+            historyKey key;
+            key.a = byteExchange::take<particleStore::idType>(pos);
+            key.b = byteExchange::take<particleStore::idType>(pos);
+            wallCarry_[key] = byteExchange::take<contactHistory>(pos);
         }
     }
     nMigrated_ += nIn;

@@ -6,6 +6,8 @@ Foam::dem::neighbourSearch::neighbourSearch(const scalar skin)
 :
     skin_(skin),
     origin_(Zero),
+    nParticles_(0),
+    buildBytes_(0),
     nBuilds_(0),
     nCandidates_(0)
 {}
@@ -74,38 +76,17 @@ void Foam::dem::neighbourSearch::setCells
 }
 
 
-Foam::scalar Foam::dem::neighbourSearch::maxDisplacement
-(
-    const particleStore& p
-) const
-{
-    // No list for this store yet: report a displacement past any skin
-    if (label(x0_.size()) != p.size()) return VGREAT;
-    scalar m2 = 0;
-    const vector* x = p.x();
-    for (label i = 0; i < p.size(); ++i)
-    {
-        m2 = max(m2, magSqr(x[i] - x0_[i]));
-    }
-    return std::sqrt(m2);
-}
-
-
-bool Foam::dem::neighbourSearch::needsRebuild(const particleStore& p) const
-{
-    return maxDisplacement(p) > 0.5*skin_;
-}
-
-
 void Foam::dem::neighbourSearch::build(const particleStore& p)
 {
     const label n = p.size();
     const vector* x = p.x();
     const scalar* d = p.d();
-    x0_.assign(x, x + n);
+    // The pairs' room of the last build is kept (a build of about as many
+    // pairs does not reallocate)
     pairs_.clear();
     levels_.clear();
-    levelOf_.assign(n, 0);
+    std::vector<label> levelOf(n, 0);
+    nParticles_ = n;
     ++nBuilds_;
     nCandidates_ = 0;
     if (n == 0) return;
@@ -120,15 +101,18 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
     origin_ = bb.min() - vector::uniform(skin_ + SMALL);
     const scalar h0 = 2*rMin + skin_;
 
+    // Each particle's level, then the levels' cells at their exact sizes
+    std::vector<label> nInLevel;
     for (label i = 0; i < n; ++i)
     {
         label l = 0;
         while (h0*std::ldexp(1.0, l) < d[i] + skin_) ++l;
-        levelOf_[i] = l;
+        levelOf[i] = l;
         if (l >= label(levels_.size()))
         {
             const label old = levels_.size();
             levels_.resize(l + 1);
+            nInLevel.resize(l + 1, 0);
             for (label m = old; m <= l; ++m)
             {
                 levels_[m].h = h0*std::ldexp(1.0, m);
@@ -136,7 +120,12 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
                 setCells(levels_[m], bb, p);
             }
         }
-        level& lv = levels_[l];
+        ++nInLevel[l];
+    }
+    forAll(levels_, l) levels_[l].cells.reserve(nInLevel[l]);
+    for (label i = 0; i < n; ++i)
+    {
+        level& lv = levels_[levelOf[i]];
         lv.rMax = max(lv.rMax, 0.5*d[i]);
         const vector rel = (x[i] - origin_)/lv.h;
         lv.cells.push_back
@@ -153,7 +142,7 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
     for (label i = 0; i < n; ++i)
     {
         const scalar ri = 0.5*d[i];
-        const label li = levelOf_[i];
+        const label li = levelOf[i];
         for (label l = li; l < label(levels_.size()); ++l)
         {
             const level& lv = levels_[l];
@@ -194,6 +183,23 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
                 }
             }
         }
+    }
+
+    // The cells are the build's alone; the pairs keep at most a quarter
+    // spare (a vector's doubling leaves up to a half)
+    buildBytes_ = capacityBytes(levelOf);
+    for (level& lv : levels_)
+    {
+        buildBytes_ += capacityBytes(lv.cells);
+        std::vector<std::pair<std::uint64_t, label>>().swap(lv.cells);
+    }
+    const size_t nEntries = pairs_.size();
+    if (pairs_.capacity() > nEntries + nEntries/4 + 64)
+    {
+        std::vector<label> v;
+        v.reserve(nEntries + nEntries/16 + 64);
+        v.assign(pairs_.begin(), pairs_.end());
+        pairs_.swap(v);
     }
 }
 
@@ -273,10 +279,7 @@ void Foam::dem::neighbourSearch::orientGhostPairs(const particleStore& p)
 
 void Foam::dem::neighbourSearch::memoryUsage(memoryList& m) const
 {
-    size_t cells = capacityBytes(levels_);
-    for (const level& lv : levels_) cells += capacityBytes(lv.cells);
     m.push_back({"search.pairs", capacityBytes(pairs_)});
-    m.push_back({"search.cells", cells});
-    m.push_back({"search.x0", capacityBytes(x0_)});
-    m.push_back({"search.levelOf", capacityBytes(levelOf_)});
+    m.push_back({"search.levels", capacityBytes(levels_)});
+    m.push_back({"rebuild.cells", buildBytes_});
 }

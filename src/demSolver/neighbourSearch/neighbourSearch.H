@@ -24,7 +24,9 @@ Description
 
     A pair (i, j) is listed once (Newton's third law is applied by the
     caller) when its gap is below the skin. The list stays valid until a
-    particle has moved more than s/2 since the build.
+    particle has moved more than s/2 since the build (the caller keeps the
+    displacement bound). Between builds only the pairs are held (8 bytes
+    a pair); the cells are a build's transient.
 
 SourceFiles
     neighbourSearch.C
@@ -55,16 +57,18 @@ class neighbourSearch
         scalar rMax;
         //- Cells along x, y, z over the bounding box
         std::uint64_t n[3];
-        //- Sorted (cell key, particle) pairs
+        //- Sorted (cell key, particle) pairs (during a build)
         std::vector<std::pair<std::uint64_t, label>> cells;
     };
 
     scalar skin_;
     std::vector<level> levels_;
-    std::vector<label> levelOf_;
     point origin_;
-    std::vector<vector> x0_;
     std::vector<label> pairs_;
+    //- Particles of the last build
+    label nParticles_;
+    //- Bytes of the last build's cells and levels (transient)
+    size_t buildBytes_;
     label nBuilds_;
     label nCandidates_;
 
@@ -88,12 +92,6 @@ public:
     scalar skin() const { return skin_; }
     void setSkin(const scalar s) { skin_ = s; }
 
-    //- Largest displacement since the last build [m]
-    scalar maxDisplacement(const particleStore& p) const;
-
-    //- True if the list no longer covers every possible contact
-    bool needsRebuild(const particleStore& p) const;
-
     //- Build the pair list
     void build(const particleStore& p);
 
@@ -104,30 +102,38 @@ public:
     //- Remove particle i from the list as particleStore::remove removes
     //- it (particle last takes index i): its pairs are dropped, the
     //- others compacted in order, move(from, to) called for each pair
-    //- that changes index (to keep data aligned with the pairs)
-    template<class MovePair>
-    void removeParticle(const label i, const label last, MovePair move)
+    //- that changes index and drop(k) for each dropped one (to keep data
+    //- aligned with the pairs)
+    template<class MovePair, class DropPair>
+    void removeParticle
+    (
+        const label i,
+        const label last,
+        MovePair move,
+        DropPair drop
+    )
     {
         const label n = nPairs();
         label q = 0;
         for (label k = 0; k < n; ++k)
         {
             const label a = pairs_[2*k], b = pairs_[2*k + 1];
-            if (a == i || b == i) continue;
+            if (a == i || b == i)
+            {
+                drop(k);
+                continue;
+            }
             pairs_[2*q] = (a == last ? i : a);
             pairs_[2*q + 1] = (b == last ? i : b);
             if (q != k) move(k, q);
             ++q;
         }
         pairs_.resize(2*q);
-        x0_[i] = x0_[last];
-        x0_.pop_back();
-        levelOf_[i] = levelOf_[last];
-        levelOf_.pop_back();
+        --nParticles_;
     }
 
     //- Number of particles of the last build
-    label nParticles() const { return label(x0_.size()); }
+    label nParticles() const { return nParticles_; }
 
     //- Order of the owned particles by the cells of the finest level
     labelList localityOrder(const particleStore& p) const;
@@ -139,7 +145,8 @@ public:
     //- Candidates examined in the last build (distance tests)
     label nCandidates() const { return nCandidates_; }
 
-    //- Bytes of the lists ("search.<structure>"), appended to m
+    //- Bytes of the lists ("search.<structure>"; "rebuild.cells": the
+    //- last build's transient cells), appended to m
     void memoryUsage(memoryList& m) const;
 };
 

@@ -43,7 +43,10 @@ TEST(tangentialHistory, survivesRebuildAndReorder)
 
     // Histories must be active for the test to mean anything
     double xiSum = 0;
-    for (const dem::contactHistory& h : b->pairHistory()) xiSum += mag(h.xi);
+    for (label k = 0; k < b->search().nPairs(); ++k)
+    {
+        xiSum += mag(b->pairHistory(k).xi);
+    }
     ASSERT_GT(xiSum, 0);
     ASSERT_GT(b->nWallHistories(), 0);
 

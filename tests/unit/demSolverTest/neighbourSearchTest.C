@@ -1,7 +1,8 @@
 // The multi-level Verlet list equals the brute-force pair set for
 // polydisperse systems of size ratio 10, 50 and 100, lists each pair once,
 // keeps the candidate count linear in N, works past the old 21-bit cell
-// keys and stops with a message naming the limit beyond the 64-bit ones.
+// keys and stops with a message naming the limit beyond the 64-bit ones;
+// the cloud rebuilds it when a particle may have moved half the skin.
 #include "demTestTools.H"
 #include "neighbourSearch.H"
 #include <random>
@@ -169,18 +170,22 @@ TEST(neighbourSearch, boxBeyondKeysStopsNamingTheLimit)
 }
 
 
-TEST(neighbourSearch, rebuildCriterionHalfSkin)
+TEST(neighbourSearch, cloudRebuildsAtHalfTheSkin)
 {
-    dem::particleStore p;
-    p.add(vector(0, 0, 0), Zero, Zero, 1e-3, 0, 2500);
-    p.add(vector(2e-3, 0, 0), Zero, Zero, 1e-3, 0, 2500);
-    dem::neighbourSearch ns(1e-4);
-    ns.build(p);
-    EXPECT_FALSE(ns.needsRebuild(p));
-    p.x()[0].x() += 0.49e-4;
-    EXPECT_FALSE(ns.needsRebuild(p));
-    p.x()[0].x() += 0.02e-4;
-    EXPECT_TRUE(ns.needsRebuild(p));
+    // Two particles far apart at 0.9 m/s, no gravity: each step moves them
+    // 0.9 um, so the bound on the displacement passes s/2 = 50 um at step
+    // ceil(50/0.9) = 56, and not before
+    auto cloud = makeCloud
+    (
+        materials("linearSpringDashpot", 0.5, 0.5)
+      + " timeStep 1e-6; skin 1e-4;"
+    );
+    cloud->addParticle(vector(0, 0, 0), vector(0.9, 0, 0), 1e-3, 0);
+    cloud->addParticle(vector(0, 0.01, 0), vector(0, -0.9, 0), 1e-3, 0);
+    for (label s = 0; s < 55; ++s) cloud->step();
+    EXPECT_EQ(cloud->nBuilds(), 1);
+    cloud->step();
+    EXPECT_EQ(cloud->nBuilds(), 2);
 }
 
 

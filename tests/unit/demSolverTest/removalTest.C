@@ -57,7 +57,7 @@ std::map<std::pair<label, label>, pairState> listed(const dem::demCloud& c)
     for (label k = 0; k < c.search().nPairs(); ++k)
     {
         const label a = label(id[pr[2*k]]), b = label(id[pr[2*k + 1]]);
-        const dem::contactHistory& h = c.pairHistory()[k];
+        const dem::contactHistory& h = c.pairHistory(k);
         m[{min(a, b), max(a, b)}] = {a < b ? h.xi : -h.xi, h.dv, h.state};
     }
     return m;
