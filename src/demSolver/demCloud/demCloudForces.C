@@ -475,14 +475,14 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
         {
             // A contact that ended (a history kept while apart, as a law
             // may leave it inactive, is kept)
-            if (e >= 0 && hist[e].h.active())
+            if (__builtin_expect(e >= 0, 0) && hist[e].h.active())
             {
                 pairHist_.freeEntry(e);
                 slot[k] = -1;
             }
             continue;
         }
-        if (e < 0)
+        if (__builtin_expect(e < 0, 0))
         {
             e = pairHist_.newEntry(id[i], id[j]);
             slot[k] = e;

@@ -19,6 +19,12 @@ inline size_t slotOf
 }
 
 
+void Foam::dem::pairHistoryList::grow()
+{
+    entries_.reserve(entries_.size() + entries_.size()/4 + 64);
+}
+
+
 void Foam::dem::pairHistoryList::carry()
 {
     label q = 0;

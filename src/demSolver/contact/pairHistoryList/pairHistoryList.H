@@ -62,6 +62,10 @@ private:
     //- Transient bytes of the last assign()
     size_t assignBytes_ = 0;
 
+    //- Room for a quarter more entries (a doubling would leave up to
+    //- half of them spare)
+    void grow();
+
 public:
 
     pairHistoryList() = default;
@@ -97,11 +101,7 @@ public:
         {
             if (free_.empty())
             {
-                // Grown by a quarter (a doubling would leave half spare)
-                if (entries_.size() == entries_.capacity())
-                {
-                    entries_.reserve(entries_.size() + entries_.size()/4 + 64);
-                }
+                if (entries_.size() == entries_.capacity()) grow();
                 entries_.push_back({contactHistory(), a, b});
                 return label(entries_.size()) - 1;
             }
