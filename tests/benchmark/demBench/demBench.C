@@ -51,11 +51,25 @@ Usage
              [-basis number|volume] [-n N] [-steps S] [-settleSteps S]
              [-packing FILE] [-box L] [-surface STL] [-cache DIR] [-insertOnly]
              [-ratio R] [-settleGravity G] [-settleRamp T] [-settleCpu S]
+             [-write FILE]
 
     -insertOnly times the placement alone (CPU seconds per particle).
     -packing FILE times the particles of any checkpoint (phase 'glass')
     in the bed's walls (a box of footprint -box, 3 cm by default, or the
     hopper): the same bed can be timed by other codes and by this one.
+    -write FILE writes a checkpoint of the bed after the timed steps (to
+    compare two builds' particles).
+
+    Memory, per particle of the timed bed: bytesPerParticle is the growth
+    of the resident memory from before the cloud is made to the end of the
+    timed steps (it includes what the allocator keeps of freed transients),
+    peakBytesPerParticle the peak of it (VmHWM, reset before the cloud is
+    made), loadedBytesPerParticle the growth after loading the packing,
+    heapBytesPerParticle the allocator's bytes in use (glibc mallinfo2),
+    structureBytesPerParticle the sum of the engine's structures from
+    their containers' capacities (demCloud::memoryUsage), each listed as
+    mem.<structure>= (mem.rebuild.*: the last rebuild's transients, not in
+    the sum).
 \*---------------------------------------------------------------------------*/
 #include "argList.H"
 #include "demCloud.H"
