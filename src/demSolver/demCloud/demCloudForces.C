@@ -473,8 +473,8 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
         label e = slot[k];
         if (dist2 >= sqr(ri + rj))
         {
-            // A contact that ended (a history kept while apart, as a law
-            // may leave it inactive, is kept)
+            // A contact that ended releases its entry (an inactive one, as
+            // a law may leave it, stays: as a history per pair did)
             if (__builtin_expect(e >= 0, 0) && hist[e].h.active())
             {
                 pairHist_.freeEntry(e);
