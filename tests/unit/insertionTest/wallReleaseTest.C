@@ -84,6 +84,28 @@ const dem::wall& gateOf(const dem::demCloud& cloud)
 
 const vector g(0, 0, -9.81);
 
+//- The gate case with gateExtra, its bed added (or not), its functions
+struct gateCloud
+{
+    dictionary dict;
+    dem::demCloud cloud;
+    dem::wallRelease* release;
+
+    gateCloud(const std::string& gateExtra, const bool bed = true)
+    :
+        dict(gateCase(gateExtra)),
+        cloud(dict, g),
+        release(nullptr)
+    {
+        if (bed) addBed(cloud);
+        dem::insertionManager::addFunctions
+        (
+            cloud, dict, fileName::null, tempDir()
+        );
+        release = releaseOf(cloud);
+    }
+};
+
 } // End anonymous namespace
 
 
@@ -91,18 +113,14 @@ TEST(wallRelease, opensWhenSettledThenTheBedDrains)
 {
     // A 3 mm bead (3.5e-5 kg) at 1 cm/s carries 1.8e-9 J
     const scalar threshold = 1e-9;
-    const dictionary dict
+    gateCloud c
     (
-        gateCase
-        (
-            "openWhen { kineticEnergyPerParticle 1e-9; after 0.02;"
-            " checkInterval 10; }"
-        )
+        "openWhen { kineticEnergyPerParticle 1e-9; after 0.02;"
+        " checkInterval 10; }"
     );
-    dem::demCloud cloud(dict, g);
-    addBed(cloud);
-    dem::insertionManager::addFunctions(cloud, dict, fileName::null, tempDir());
-    dem::wallRelease* rel = releaseOf(cloud);
+    const dictionary& dict = c.dict;
+    dem::demCloud& cloud = c.cloud;
+    dem::wallRelease* rel = c.release;
     ASSERT_NE(rel, nullptr);
     EXPECT_EQ(rel->name(), "gateOpenWhen");
     const label n0 = cloud.particles().nOwned();
@@ -178,18 +196,12 @@ TEST(wallRelease, opensWhenSettledThenTheBedDrains)
 
 TEST(wallRelease, activeUntilStaysADeadline)
 {
-    const dictionary dict
-    (
-        gateCase
-        (
-            "activeUntil 0.03;"
-            " openWhen { kineticEnergyPerParticle 1e-6; checkInterval 1; }"
-        )
-    );
-    dem::demCloud cloud(dict, g);
-    addBed(cloud);
-    dem::insertionManager::addFunctions(cloud, dict, fileName::null, tempDir());
-    dem::wallRelease* rel = releaseOf(cloud);
+    const std::string gate =
+        "activeUntil 0.03;"
+        " openWhen { kineticEnergyPerParticle 1e-6; checkInterval 1; }";
+    gateCloud c(gate);
+    dem::demCloud& cloud = c.cloud;
+    dem::wallRelease* rel = c.release;
     ASSERT_NE(rel, nullptr);
     // Nearly at rest after the first step (1e-9 J < 1e-6 J): the first
     // check opens the gate
@@ -199,6 +211,8 @@ TEST(wallRelease, activeUntilStaysADeadline)
 
     // Beads falling at 1 m/s (1.8e-5 J) never settle: the deadline opens
     // the gate, the criterion never does
+    // (the particles before the functions: the ledger books them then)
+    const dictionary dict(gateCase(gate));
     dem::demCloud falling(dict, g);
     for (int i = 0; i < 3; ++i)
     {
@@ -215,16 +229,11 @@ TEST(wallRelease, activeUntilStaysADeadline)
 
 TEST(wallRelease, anEmptyHopperIsNotSettled)
 {
-    const dictionary dict
-    (
-        gateCase("openWhen { kineticEnergyPerParticle 1e-9; checkInterval 1; }")
-    );
-    dem::demCloud cloud(dict, g);
     // (the step from the phases' size distributions)
-    dem::insertionManager::addFunctions(cloud, dict, fileName::null, tempDir());
-    for (int s = 0; s < 50; ++s) cloud.step();
-    EXPECT_LT(releaseOf(cloud)->openedAt(), 0);
-    EXPECT_TRUE(gateOf(cloud).active(cloud.time()));
+    gateCloud c("openWhen { kineticEnergyPerParticle 1e-9; checkInterval 1; }", false);
+    for (int s = 0; s < 50; ++s) c.cloud.step();
+    EXPECT_LT(c.release->openedAt(), 0);
+    EXPECT_TRUE(gateOf(c.cloud).active(c.cloud.time()));
 }
 
 
