@@ -797,6 +797,35 @@ static std::map<label, scalar> satelliteReference
 }
 
 
+//- Check particle i's divided weights against satelliteReference (1e-15);
+//  its number of cells (-1: they differ)
+static label checkSatelliteWeights
+(
+    const fvMesh& mesh,
+    const dividedVoidFraction& vf,
+    const dem::particleStore& p,
+    const label i,
+    const label celli
+)
+{
+    const std::map<label, scalar> ref = satelliteReference
+    (
+        mesh, vf.satelliteOffsets(), p.x()[i], 0.5*p.d()[i], celli
+    );
+    const SubList<label> cells = vf.particleCells(i);
+    const SubList<scalar> w = vf.particleWeights(i);
+    EXPECT_EQ(label(ref.size()), cells.size()) << i;
+    if (label(ref.size()) != cells.size()) return -1;
+    forAll(cells, k)
+    {
+        EXPECT_EQ(ref.count(cells[k]), 1u) << i;
+        if (ref.count(cells[k]) != 1) return -1;
+        EXPECT_NEAR(w[k], ref.at(cells[k]), 1e-15) << i;
+    }
+    return cells.size();
+}
+
+
 // The divided model's shortcuts (the whole sphere inside its cell; the
 // cell beyond a face taken without a walk) give the weights of locating
 // every satellite point by the mesh's search, on a sheared, graded mesh of
@@ -831,19 +860,9 @@ TEST(voidFraction, dividedShortcutsEqualSatellites)
     {
         if (cell[i] < 0) continue;
         Vp += constant::mathematical::pi/6*pow3(p.d()[i]);
-        const std::map<label, scalar> ref = satelliteReference
-        (
-            mesh, vf.satelliteOffsets(), p.x()[i], 0.5*p.d()[i], cell[i]
-        );
-        const SubList<label> cells = vf.particleCells(i);
-        const SubList<scalar> w = vf.particleWeights(i);
-        ASSERT_EQ(label(ref.size()), cells.size()) << i;
-        forAll(cells, k)
-        {
-            ASSERT_EQ(ref.count(cells[k]), 1u) << i;
-            EXPECT_NEAR(w[k], ref.at(cells[k]), 1e-15) << i;
-        }
-        ++(cells.size() == 1 ? nWhole : nSplit);
+        const label nCells = checkSatelliteWeights(mesh, vf, p, i, cell[i]);
+        ASSERT_GT(nCells, 0) << i;
+        ++(nCells == 1 ? nWhole : nSplit);
     }
     EXPECT_GT(nWhole, n/10);
     EXPECT_GT(nSplit, n/10);
@@ -890,20 +909,10 @@ TEST(voidFraction, dividedShortcutsEqualSatellitesAtEdgesAndCorners)
     {
         if (cell[i] < 0) continue;
         Vp += constant::mathematical::pi/6*pow3(p.d()[i]);
-        const std::map<label, scalar> ref = satelliteReference
-        (
-            mesh, vf.satelliteOffsets(), p.x()[i], 0.5*p.d()[i], cell[i]
-        );
-        const SubList<label> cells = vf.particleCells(i);
-        const SubList<scalar> w = vf.particleWeights(i);
-        ASSERT_EQ(label(ref.size()), cells.size()) << i;
-        forAll(cells, k)
-        {
-            ASSERT_EQ(ref.count(cells[k]), 1u) << i;
-            EXPECT_NEAR(w[k], ref.at(cells[k]), 1e-15) << i;
-        }
-        nThree += (cells.size() >= 3);
-        nFour += (cells.size() >= 4);
+        const label nCells = checkSatelliteWeights(mesh, vf, p, i, cell[i]);
+        ASSERT_GT(nCells, 0) << i;
+        nThree += (nCells >= 3);
+        nFour += (nCells >= 4);
     }
     // Particles over an edge (three or more cells) and a corner (four or
     // more) are common
