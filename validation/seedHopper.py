@@ -73,6 +73,9 @@ def readInfo(run):
         info[key] = value.strip()
     for key in ("finesMass", "coarseMass", "openTime", "endTime"):
         info[key] = float(info[key])
+    # The DEM step as 1/ratio of the collision time (runs started before
+    # runSeedHopper's -ratio ran at the tutorials' 50)
+    info["collisionTimeRatio"] = int(info.get("collisionTimeRatio", 50))
     # The gate's opening (runSeedHopper: "gateOpens <t> settled|deadline");
     # openTime is its deadline
     info["deadline"] = info["openTime"]
@@ -231,9 +234,10 @@ def gatherConfig(config, runs, lines):
         wall, cpu, procs = r["cost"]
         lines.append(
             "  %s: %s size (%.0f g fines + %.0f g coarse), seeds %s, "
-            "%d particles" % (os.path.basename(r["run"]), i["size"],
-                              1e3*i["finesMass"], 1e3*i["coarseMass"],
-                              i["seeds"], b["n"]))
+            "%d particles, DEM step 1/%d of the collision time"
+            % (os.path.basename(r["run"]), i["size"], 1e3*i["finesMass"],
+               1e3*i["coarseMass"], i["seeds"], b["n"],
+               i["collisionTimeRatio"]))
         lines.append(
             "    inflow ends %.3f s, settles %.3f s, gate opens %.3f s (%s; "
             "deadline %.3f s), 99 %% discharged %.3f s after the opening, "
