@@ -48,6 +48,11 @@ public:
     //- Called after each step, at the time the step ended
     virtual void postStep(demCloud&) {}
 
+    //- Called after migration appended particles from other processors
+    //- at the owned indices [first, nOwned): within a step or outside one
+    //- (a checkpoint's or the gas coupling's list rebuild)
+    virtual void particlesReceived(demCloud&, const label) {}
+
     //- Store the state a restart needs (what was inserted, generators)
     virtual void writeState(dictionary&) const {}
 

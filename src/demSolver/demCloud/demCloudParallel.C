@@ -313,6 +313,7 @@ void Foam::dem::demCloud::migrateParticles
     for (auto it = gone.rbegin(); it != gone.rend(); ++it) p.remove(*it);
 
     label nIn = 0;
+    const label first = p.nOwned();
     for (label q = 0; q < nProcs; ++q)
     {
         if (q == me || in[q].empty()) continue;
@@ -341,6 +342,10 @@ void Foam::dem::demCloud::migrateParticles
         }
     }
     nMigrated_ += nIn;
+    if (nIn > 0)
+    {
+        for (cloudFunction& cf : functions_) cf.particlesReceived(*this, first);
+    }
 }
 
 

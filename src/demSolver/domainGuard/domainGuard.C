@@ -20,6 +20,7 @@ Foam::dem::domainGuard::domainGuard
     outlets_(outlets),
     nWarnings_(0),
     nChecked_(0),
+    checkedOnce_(false),
     nPresent_(particles.nOwned()),
     inside_(),
     wallActive_(),
@@ -228,6 +229,25 @@ void Foam::dem::domainGuard::preStep(demCloud& cloud)
     }
     nChecked_ = p.nOwned();
     nPresent_ = 0;
+    checkedOnce_ = true;
+}
+
+
+void Foam::dem::domainGuard::particlesReceived
+(
+    demCloud& cloud,
+    const label first
+)
+{
+    const label n = cloud.particles().nOwned();
+    if (!checkedOnce_)
+    {
+        if (nPresent_ >= first) nPresent_ = n;
+    }
+    else if (nChecked_ >= first)
+    {
+        nChecked_ = n;
+    }
 }
 
 

@@ -32,6 +32,9 @@ Description
     walls), else a FatalError names it and its position: a fill region, an
     inflow slab or a packing offset that lies partly outside the domain,
     behind a plane wall or across a wall is an input error, not a loss.
+    Particles that migration brings from another processor were checked
+    there: after the first check they count as checked, before it (a
+    restart's first list build) as present.
 
     The guard exists if demProperties has a domain box; dpmHopperFoam
     gives it the mesh's bounding box when demProperties has none.
@@ -90,6 +93,9 @@ class domainGuard
 
     //- Particles below this index were checked after insertion
     label nChecked_;
+
+    //- Whether preStep has checked once
+    bool checkedOnce_;
 
     //- Particles present at construction (packing, restart): checked
     //- for the domain only (a settled bed touches its walls)
@@ -163,6 +169,10 @@ public:
     //- Remove the particles outside the box or wholly behind an active
     //- plane wall
     virtual void postStep(demCloud& cloud);
+
+    //- Particles from other processors at [first, nOwned) were checked
+    //- where they were placed (present ones before the first check)
+    virtual void particlesReceived(demCloud& cloud, const label first);
 };
 
 } // End namespace dem

@@ -271,6 +271,65 @@ TEST(domainGuard, placementOutsideOrAcrossAWallIsAnError)
 }
 
 
+// Particles that migration appends (here added at the end of the owned
+// range, as demCloud::migrateParticles does) were checked where they were
+// placed: one touching a wall is not a placement error. Before the first
+// check (a restart's first list build) they are present particles:
+// checked for the domain only.
+TEST(domainGuard, particlesReceivedByMigrationAreNotPlacements)
+{
+    const dictionary dict
+    (
+        demTest::dictFrom
+        (
+            materials
+            (
+                "domain { min (0 0 0); max (0.1 0.1 0.1); }"
+                "walls { floor { type plane; point (0 0 0.02);"
+                "  normal (0 0 1); material steel; } }"
+            )
+        )
+    );
+    // Radius 1.5 mm, centre 1 mm above the floor: overlapping it
+    const point onFloor(0.03, 0.05, 0.021);
+    const auto errorOf =
+        [&](const bool stepFirst, const bool received, const point& x)
+    {
+        dem::demCloud cloud(dict, Zero);
+        cloud.addParticle(point(0.05, 0.05, 0.05), Zero, 3e-3, 1);
+        try
+        {
+            dem::insertionManager::addFunctions
+            (
+                cloud, dict, fileName::null, tempDir()
+            );
+            dem::domainGuard* guard = dem::domainGuard::find(cloud);
+            if (stepFirst) cloud.step();
+            const label first = cloud.particles().nOwned();
+            cloud.addParticle(x, Zero, 3e-3, 1);
+            if (received) guard->particlesReceived(cloud, first);
+            for (label s = 0; s < 2; ++s) cloud.step();
+        }
+        catch (const Foam::error& e)
+        {
+            return std::string(e.message());
+        }
+        return std::string();
+    };
+    // After the first check: received, no error; placed, the error
+    EXPECT_EQ(errorOf(true, true, onFloor), "");
+    std::string msg = errorOf(true, false, onFloor);
+    EXPECT_NE(msg.find("overlapping wall floor"), std::string::npos) << msg;
+    // Before it: a received particle on the floor is present; one outside
+    // the domain box is still an error
+    EXPECT_EQ(errorOf(false, true, onFloor), "");
+    msg = errorOf(false, false, onFloor);
+    EXPECT_NE(msg.find("overlapping wall floor"), std::string::npos) << msg;
+    msg = errorOf(false, true, point(0.03, 0.05, 0.15));
+    EXPECT_NE(msg.find("outside the domain box"), std::string::npos) << msg;
+}
+
+
 TEST(domainGuard, behindAPlaneWallIsLostActivationExempts)
 {
     // Domain box reaching far below the floor: only the plane wall can
