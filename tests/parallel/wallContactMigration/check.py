@@ -31,7 +31,7 @@ def check(ok, msg):
     ok or bad.append(msg)
 
 
-check("FATAL" not in log and re.search(r"^End\s*$", log, re.M) is not None,
+check("FATAL" not in log and re.search(r"^End\b", log, re.M) is not None,
       "the run ended without an error")
 nWrites = len(re.findall(r"^Wrote checkpoint ", log, re.M))
 check(nWrites >= 290, "%d checkpoints written (one per fluid step, >= 290)"
