@@ -5,7 +5,7 @@ Beads resting on the floor slide across the processors' cut; a checkpoint
 at every fluid step migrates those that crossed since the last list build
 outside a DEM step. The domain guard must not take such a bead for a new
 placement overlapping the floor (before the fix the run stopped at
-t = 0.033 s with "was placed at ... overlapping wall floor").
+t = 0.035 s with "was placed at ... overlapping wall floor").
 
 - the run ended (no FatalError) and wrote a checkpoint at every fluid step;
 - the processors' log lines report particles migrated;
