@@ -92,3 +92,10 @@ endforeach()
 add_test(NAME validation.seedHopper.test
     COMMAND "${DPMFOAM_DIR}/tests/validation/seedHopperTest")
 set_tests_properties(validation.seedHopper.test PROPERTIES TIMEOUT 1200)
+
+# The monodisperse verification hopper's driver (validation/Allrun
+# monoHopper -test): replicate seeds, finished runs skipped, the gathered
+# curves, cost and criteria
+add_test(NAME validation.monoHopper.test
+    COMMAND "${DPMFOAM_DIR}/tests/validation/monoHopperTest")
+set_tests_properties(validation.monoHopper.test PROPERTIES TIMEOUT 900)

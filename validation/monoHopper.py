@@ -3,7 +3,7 @@
 
 Reads every finished run <outDir>/mono_<k>/ (monoHopper.info, monoHopper.done,
 the discharge record, discharge_summary.json of plotDischarge.py, the
-solver logs, a checkpoint for the DEM step) and reports, per replicate and
+solver logs, a checkpoint for the DEM step, the cloud at the opening) and reports, per replicate and
 over the replicates:
   - the mass discharged against the time after the opening (one plot, every
     replicate), the steady rate (straight line over 20-80 % of the bed's
@@ -51,16 +51,27 @@ def readInfo(run):
 
 
 def demStep(run):
-    """The DEM step and a bead's mass, from the run's latest checkpoint."""
+    """The DEM step, from the run's latest checkpoint."""
     files = glob.glob(os.path.join(run, "checkpoints", "demState_*.h5"))
     f = max(files, key=lambda f: float(f.rsplit("_", 1)[1][:-3]))
     with h5py.File(f, "r") as h:
-        rho = h["phases"]["density"][...]
-        p = h["particles"]
-        d, ph = p["d"][...], p["phase"][...]
-        mass = float(np.mean(rho[ph]*math.pi/6*d**3)) if len(d) else \
-            float("nan")
-        return float(h.attrs["deltaT"]), mass
+        return float(h.attrs["deltaT"])
+
+
+def beadsAt(run, t):
+    """Beads in the cloud written at time t (its VTK frame)."""
+    import xml.etree.ElementTree as ET
+    import vtk
+    pvd = os.path.join(run, "VTK", "demCloud.pvd")
+    for ds in ET.parse(pvd).getroot().iter("DataSet"):
+        if abs(float(ds.get("timestep")) - t) < 1e-9:
+            f = ds.get("file")
+            r = (vtk.vtkXMLPPolyDataReader() if f.endswith(".pvtp")
+                 else vtk.vtkXMLPolyDataReader())
+            r.SetFileName(os.path.join(run, "VTK", f))
+            r.Update()
+            return r.GetOutput().GetNumberOfPoints()
+    sys.exit("monoHopper.py: no cloud written at %g s in %s" % (t, run))
 
 
 def gather(run):
@@ -73,8 +84,9 @@ def gather(run):
     after = t >= info["openTime"] - 1e-9
     reach = after & (mdis >= 0.99*m0)
     summ = json.load(open(os.path.join(run, "discharge_summary.json")))
-    dt, beadMass = demStep(run)
-    n = mdom/beadMass
+    dt = demStep(run)
+    nBeads = beadsAt(run, info["openTime"])
+    n = mdom/(m0/nBeads)
     wall, cpu, procs = logCost(run)
     return dict(
         run=run, info=info, t=t[after] - info["openTime"], dis=mdis[after],
@@ -82,7 +94,7 @@ def gather(run):
         bulk=summ.get("bulkDensity", float("nan")),
         t99=float(t[np.argmax(reach)] - info["openTime"]) if reach.any()
         else float("nan"),
-        nBeads=int(round(m0/beadMass)), deltaT=dt,
+        nBeads=nBeads, deltaT=dt,
         # The record starts at the opening: the fill before it at the
         # settled bed's count (an upper bound of the fill's steps)
         particleSteps=float(n[0]*info["openTime"]/dt
