@@ -3,7 +3,7 @@
 #   - every GoogleTest executable in platforms/$WM_OPTIONS/tests
 #   - every tutorial, run cut short by tutorials/Alltest -case <name>
 #   - every script tests/scripts/*Test (setup, case-level bad input)
-#   - validation.seedHopper.test (tests/validation/seedHopperTest)
+#   - validation.seedHopper.test, validation.monoHopper.test (tests/validation)
 cmake_minimum_required(VERSION 3.16)
 project(dpmFoamTests NONE)
 enable_testing()
