@@ -36,6 +36,21 @@ void Foam::dem::triSurfaceWall::buildTopology()
 }
 
 
+void Foam::dem::triSurfaceWall::buildPlanes()
+{
+    planes_.resize(tris_.size());
+    for (size_t t = 0; t < tris_.size(); ++t)
+    {
+        const point& a = points_[tris_[t][0]];
+        const vector nA =
+            (points_[tris_[t][1]] - a) ^ (points_[tris_[t][2]] - a);
+        const scalar mA = mag(nA);
+        const vector n = mA > VSMALL ? nA/mA : vector::zero;
+        planes_[t] = {n.x(), n.y(), n.z(), n & a};
+    }
+}
+
+
 Foam::scalar Foam::dem::triSurfaceWall::nBins(const scalar h) const
 {
     const vector span = bb_.span() + vector::uniform(SMALL);
@@ -147,6 +162,7 @@ Foam::dem::triSurfaceWall::triSurfaceWall
     }
     bb_ = boundBox(pts);
     buildTopology();
+    buildPlanes();
     binSize_ = readScalarInRangeOrDefault(dict, "binSize", 0, 0, unbounded);
     // At most 1e9: the cell starts are labels (4 GB of them at 1e9)
     maxBins_ = readScalarInRangeOrDefault(dict, "maxBins", 1e6, 1, 1e9);
@@ -239,12 +255,19 @@ void Foam::dem::triSurfaceWall::contacts
     const point q = c - displacement_;
     const label nTri = label(tris_.size());
 
-    // Touched features: (triangle, feature, closest point)
-    struct hit { label t; label feature; point p; scalar dist; };
-    DynamicList<hit> hits;
+    // Touched features: (triangle, feature, closest point). A triangle
+    // whose plane is farther than r from the centre is not touched (its
+    // closest point is no nearer than its plane); the margin, 1e-9 of r
+    // and of the plane's offset, is far above the plane distance's
+    // rounding, so the features kept are those of the full test
+    DynamicList<hit>& hits = hits_;
+    hits.clear();
     for (label s = 0; s < nPrims; ++s)
     {
         const label t = prims[s];
+        const FixedList<scalar, 4>& pl = planes_[t];
+        const scalar sd = pl[0]*q.x() + pl[1]*q.y() + pl[2]*q.z() - pl[3];
+        if (mag(sd) > r + 1e-9*(r + mag(pl[3]))) continue;
         label feature;
         const point p = triangleClosestPoint
         (

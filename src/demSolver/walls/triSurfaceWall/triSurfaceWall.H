@@ -71,11 +71,23 @@ class triSurfaceWall
     std::vector<label> cellTris_;
     mutable std::vector<label> stamp_;
     mutable label stampValue_;
+
+    //- Per triangle its plane: unit normal and offset (n & x = offset on
+    //- the plane); a zero normal for a degenerate triangle
+    std::vector<FixedList<scalar, 4>> planes_;
+
+    //- A touched feature of contacts(): triangle, feature, closest point
+    //- and its distance
+    struct hit { label t; label feature; point p; scalar dist; };
+
+    //- contacts()' touched features (kept between calls: no allocation)
+    mutable DynamicList<hit> hits_;
     scalar binSize_;
     scalar maxBins_;
     scalar searchRange_;
 
     void buildTopology();
+    void buildPlanes();
     void buildGrid(const scalar binSize);
 
     //- Search-grid cells over the bounding box with cells of edge h
