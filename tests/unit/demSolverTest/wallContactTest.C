@@ -1,9 +1,12 @@
 // Wall contacts: oblique impact (Walton's sliding solution), the static
-// overlap m g/kn, and one contact where triangles share an edge or vertex.
+// overlap m g/kn, one contact where triangles share an edge or vertex, and
+// the triangles' plane test at the contact's boundary.
 #include "demTestTools.H"
 #include "mathematicalConstants.H"
 #include "OFstream.H"
 #include "OSspecific.H"
+#include "triangleClosestPoint.H"
+#include "Random.H"
 
 using namespace demTest;
 
@@ -205,5 +208,124 @@ TEST(triangulatedWall, searchGridWithinMaxBins)
         restingForce(square + "maxBins 4; } }", dir, 0.003, 0.001),
         ref, 1e-9*ref
     );
+    rmDir(dir);
+}
+
+
+// triSurfaceWall::contacts skips a triangle whose plane is farther than r
+// before its closest point. Two tilted triangles meeting at a ridge
+// (vertices exact in the STL's single precision), spheres whose closest
+// point is at r (1 + delta) for |delta| down to 1e-15, over the faces,
+// beyond the ridge and beyond the outer edges, on both sides: a contact
+// is reported exactly when a triangle's closest point is nearer than r,
+// at that distance
+TEST(triangulatedWall, planeTestKeepsTheContactsAtTheirBoundary)
+{
+    const fileName dir = "demTest_triSurface";
+    mkDir(dir);
+    const point a(0.015625, -0.0078125, 0.03125);
+    const point b(0.0625, 0.015625, 0.046875);
+    const point c(0.0234375, 0.046875, 0.0078125);
+    const point e(0.0703125, 0.0546875, 0.0234375);
+    const FixedList<point, 3> tri[2] = {{a, b, c}, {b, e, c}};
+    {
+        OFstream os(dir/"ridge.stl");
+        os.precision(17);
+        os  << "solid ridge\n";
+        for (const FixedList<point, 3>& t : tri)
+        {
+            os  << "facet normal 0 0 1\n outer loop\n";
+            for (const point& v : t)
+            {
+                os  << "  vertex " << v.x() << ' ' << v.y() << ' ' << v.z()
+                    << '\n';
+            }
+            os  << " endloop\nendfacet\n";
+        }
+        os  << "endsolid ridge\n";
+    }
+    auto cloud = makeCloud
+    (
+        materials("linearSpringDashpot", 0.5, 0.5)
+      + " walls { ridge { type triSurface; file \"ridge.stl\";"
+        " material steel; } }",
+        Zero,
+        dir
+    );
+    const dem::wall& wl = cloud->walls()[0];
+    const scalar r = 5e-4;
+    const label prims[2] = {0, 1};
+    Random rnd(7);
+    label nNear = 0, nTouch = 0, nApart = 0;
+    for (label s = 0; s < 400; ++s)
+    {
+        // A point of a triangle, or past its edges (closest point on an
+        // edge or vertex), and a direction away from it
+        const label t = s % 2;
+        scalar u = rnd.sample01<scalar>(), v = rnd.sample01<scalar>();
+        if (s % 4 < 2 && u + v > 1) { u = 1 - u; v = 1 - v; }
+        if (s % 4 >= 2) { u = 1.4*u - 0.2; v = 1.4*v - 0.2; }
+        const point p0 =
+            tri[t][0] + u*(tri[t][1] - tri[t][0]) + v*(tri[t][2] - tri[t][0]);
+        vector nt = (tri[t][1] - tri[t][0]) ^ (tri[t][2] - tri[t][0]);
+        nt /= mag(nt);
+        const vector dir0 = (s % 8 < 4 ? 1 : -1)*nt
+          + 0.3*(rnd.sample01<vector>() - vector::uniform(0.5));
+        // The closest point of the surface to a point at r along it: the
+        // centres are put on the line from it through that point
+        const point q0 = p0 + r*dir0/mag(dir0);
+        point cp = q0;
+        for (const auto& T : tri)
+        {
+            label f;
+            const point pt =
+                dem::triangleClosestPoint(q0, T[0], T[1], T[2], f);
+            if (mag(pt - q0) < mag(cp - q0) || cp == q0) cp = pt;
+        }
+        if (mag(q0 - cp) < 1e-3*r) continue;
+        const vector away = (q0 - cp)/mag(q0 - cp);
+        for
+        (
+            const scalar delta
+          : {-1e-6, -1e-12, -1e-15, 0.0, 1e-15, 1e-12, 1e-9, 1e-6}
+        )
+        {
+            // Distance r (1 + delta) to rounding: the reference decides
+            const point q = cp + r*(1 + delta)*away;
+            scalar dRef = GREAT;
+            for (const auto& T : tri)
+            {
+                label f;
+                const scalar dt =
+                    mag(dem::triangleClosestPoint(q, T[0], T[1], T[2], f) - q);
+                if (dt > VSMALL) dRef = min(dRef, dt);
+            }
+            DynamicList<dem::wallContactPoint> out;
+            wl.contacts(q, r, prims, 2, out);
+            ++nNear;
+            if (dRef < r)
+            {
+                ++nTouch;
+                ASSERT_GE(out.size(), 1) << "s " << s << " delta " << delta;
+                // The same distance (an edge shared by both triangles may
+                // be kept from either: its two closest points may differ
+                // by a rounding)
+                scalar dMin = GREAT;
+                for (const auto& h : out) dMin = min(dMin, h.dist);
+                EXPECT_NEAR(dMin, dRef, 1e-14*r)
+                    << "s " << s << " delta " << delta;
+                for (const auto& h : out) EXPECT_LT(h.dist, r);
+            }
+            else
+            {
+                ++nApart;
+                EXPECT_EQ(out.size(), 0) << "s " << s << " delta " << delta;
+            }
+        }
+    }
+    // Both outcomes near the boundary, over faces, edges and vertices
+    EXPECT_GT(nTouch, 800);
+    EXPECT_GT(nApart, 800);
+    EXPECT_GT(nNear, 3000);
     rmDir(dir);
 }
