@@ -228,6 +228,11 @@ void Foam::dem::triSurfaceWall::findCandidates
             const label t = cellTris_[s];
             if (stamp_[t] == stampValue_) continue;
             stamp_[t] = stampValue_;
+            // Beyond range of its plane: not within range (as in contacts)
+            const FixedList<scalar, 4>& pl = planes_[t];
+            const scalar sd =
+                pl[0]*q.x() + pl[1]*q.y() + pl[2]*q.z() - pl[3];
+            if (mag(sd) > range + 1e-9*(range + mag(pl[3]))) continue;
             label feature;
             const point p = triangleClosestPoint
             (
