@@ -35,6 +35,7 @@ Foam::gasParticleForce::gasParticleForce
     gasK_(p.field<scalar>("gasK")),
     gasSu_(p.addField<vector>("gasSu", "N", 0)),
     frozen_(frozen),
+    nFreeze_(0),
     cell_(particleLocator::cellField(p)),
     profile_(false),
     cpu_(0)
@@ -43,6 +44,7 @@ Foam::gasParticleForce::gasParticleForce
 
 void Foam::gasParticleForce::freeze(const dem::particleStore& p)
 {
+    ++nFreeze_;
     const label* cell = cell_.data();
     const vector* u = gasU_.data();
     const vector* gradP = gasGradP_.data();

@@ -24,7 +24,10 @@ Description
         (predicted) velocity in the slip.
     freeze() forms, once per fluid step, the pressure force (demStep) or
     the whole S_u (fluidStep) of every particle (particle field gasSu
-    [N]), so that a DEM step adds at most K u to it.
+    [N]), so that a DEM step adds at most K u to it. With fluidStep the
+    force is frozen between the calls of freeze() (frozenState()): the
+    cloud sums it once per fluid step, or when particles were added,
+    removed, reordered or migrated, not at every DEM step.
 
 SourceFiles
     gasParticleForce.C
@@ -55,6 +58,9 @@ class gasParticleForce
 
     //- K once per fluid step (gasK, set by the coupling), not per DEM step
     const bool frozen_;
+
+    //- Calls of freeze(): the frozen contribution's state
+    label nFreeze_;
     const dem::particleField<label>& cell_;
 
     //- CPU seconds in addCoupled (profiling, off by default)
@@ -94,6 +100,10 @@ public:
 
     //- Whether K is frozen over the fluid step
     bool frozen() const { return frozen_; }
+
+    //- fluidStep: the number of freeze() calls (S_u = gasSu, S_p = gasK
+    //- change only there); demStep: -1 (K follows the slip)
+    label frozenState() const override { return frozen_ ? nFreeze_ : -1; }
 
     //- Accumulate the CPU time of addCoupled (on), or stop
     void profile(const bool on = true) { profile_ = on; }

@@ -103,6 +103,7 @@ void Foam::dem::demCloud::addForce(autoPtr<particleForce>&& f)
     }
     forces_.append(f.ptr());
     listValid_ = false;
+    sumsValid_ = false;
 }
 
 
@@ -119,12 +120,23 @@ void Foam::dem::demCloud::resetForceImpulse()
 void Foam::dem::demCloud::computeParticleForces()
 {
     if (forces_.empty()) return;
+    bool keep = sumsValid_ && particles_.layoutVersion() == sumLayout_;
+    sumStates_.resize(forces_.size(), -1);
+    forAll(forces_, k)
+    {
+        const label state = forces_[k].frozenState();
+        keep = keep && state >= 0 && state == sumStates_[k];
+        sumStates_[k] = state;
+    }
+    if (keep) return;
     std::fill(Su_->values().begin(), Su_->values().end(), vector::zero);
     std::fill(Sp_->values().begin(), Sp_->values().end(), scalar(0));
     for (const particleForce& f : forces_)
     {
         f.addCoupled(particles_, Su_->data(), Sp_->data());
     }
+    sumsValid_ = true;
+    sumLayout_ = particles_.layoutVersion();
 }
 
 

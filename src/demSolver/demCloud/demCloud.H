@@ -36,7 +36,11 @@ Description
     momentum change less the contact and gravity impulses, the trapezoidal
     contact impulse being velocity Verlet's) is summed in the particle
     field forceImpulse [N s] for the momentum exchange with a gas, and the
-    time integral of Sp (trapezoidal) in forceSpTime [kg].
+    time integral of Sp (trapezoidal) in forceSpTime [kg]. The sums of
+    S_u and S_p are kept from the last evaluation while every force says
+    that its contribution is frozen and unchanged
+    (particleForce::frozenState()) and no particle was added, removed,
+    reordered or migrated.
 
     The time step is timeStep, or the smallest collision time divided by
     collisionTimeRatio. The collision time is taken over every phase pair
@@ -228,6 +232,12 @@ private:
     //- Integral of Sp over time since resetForceImpulse() [kg]
     particleField<scalar>* SpTime_;
 
+    //- Su_ and Sp_ hold the sums of the forces at these frozenState()s
+    //- and the store's layoutVersion (if sumsValid_)
+    std::vector<label> sumStates_;
+    label sumLayout_ = -1;
+    bool sumsValid_ = false;
+
     //- Builds before this cloud's search existed (restart): the reorder
     //  counter is search_.nBuilds() + buildOffset_
     label buildOffset_;
@@ -281,7 +291,8 @@ private:
         //- candidates and wall histories are dropped, the last one's moved
         void removeFromLists(const label i, const label last);
         void readForces();
-        //- Sum the non-contact forces into Su and Sp
+        //- Sum the non-contact forces into Su and Sp (kept if every force
+        //- is frozen and unchanged and the particles are the same)
         void computeParticleForces();
         //- First half kick and drift: without and with non-contact forces
         void drift(const scalar dt);

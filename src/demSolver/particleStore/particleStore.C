@@ -6,7 +6,8 @@ Foam::dem::particleStore::particleStore(const label proc, const label nProcs)
 :
     nOwned_(0),
     nextId_(proc),
-    idStride_(nProcs)
+    idStride_(nProcs),
+    layoutVersion_(0)
 {
     using namespace fieldFlag;
     const unsigned state = restart | ghost | migrate;
@@ -114,6 +115,7 @@ Foam::label Foam::dem::particleStore::addWithId
     }
     for (const auto& f : fields_) f->pushDefault();
     const label i = nOwned_++;
+    ++layoutVersion_;
     x_->values()[i] = x;
     U_->values()[i] = U;
     omega_->values()[i] = omega;
@@ -143,6 +145,7 @@ void Foam::dem::particleStore::remove(const label i)
         f->popBack();
     }
     --nOwned_;
+    ++layoutVersion_;
 }
 
 
@@ -161,6 +164,7 @@ void Foam::dem::particleStore::reorder(const labelList& order)
             << " owned particles" << abort(FatalError);
     }
     for (const auto& f : fields_) f->permute(order);
+    ++layoutVersion_;
 }
 
 
@@ -189,6 +193,7 @@ void Foam::dem::particleStore::memoryUsage(memoryList& m) const
 void Foam::dem::particleStore::resizeOwned(const label n)
 {
     nOwned_ = n;
+    ++layoutVersion_;
     for (const auto& f : fields_) f->resize(n);
 }
 
@@ -219,6 +224,7 @@ Foam::label Foam::dem::particleStore::addFrom
     }
     for (const auto& f : fields_) f->pushDefault();
     const label k = nOwned_++;
+    ++layoutVersion_;
     for (const auto& f : fields_)
     {
         const particleFieldBase* s = src.findField(f->name());
@@ -284,6 +290,7 @@ Foam::label Foam::dem::particleStore::unpackOwned(const char*& pos)
     }
     for (const auto& f : fields_) f->pushDefault();
     const label i = nOwned_++;
+    ++layoutVersion_;
     unpackInto(i, fieldFlag::migrate, pos);
     return i;
 }

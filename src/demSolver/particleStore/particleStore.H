@@ -82,6 +82,9 @@ private:
     //- Stride between ids of different processors
     idType idStride_;
 
+    //- Counts the changes of the owned particles' set or order
+    label layoutVersion_;
+
     //- Mass rho pi d^3/6 and inertia m d^2/10 of particle i from its d
     void setMassAndInertia(const label i, const scalar density)
     {
@@ -164,6 +167,12 @@ public:
         const idType* id() const { return id_->data(); }
 
         idType nextId() const { return nextId_; }
+
+        //- A number that changes whenever an owned particle is added,
+        //- removed or moved to another index (add, remove, reorder,
+        //- resizeOwned, addFrom, unpackOwned): data indexed by particle
+        //- and kept from an earlier version may be stale
+        label layoutVersion() const { return layoutVersion_; }
 
     // Edit
 

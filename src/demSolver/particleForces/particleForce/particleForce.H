@@ -25,7 +25,9 @@ Description
     (the keyword is the type), or added by a gas-coupling model with
     demCloud::addForce(). They see the current particle state (the
     predicted velocity within a step) and, for coupled forces, fluid
-    fields frozen over the fluid step.
+    fields frozen over the fluid step. A force frozen between fluid steps
+    says so (frozenState()), and the cloud then sums it only when it or
+    the particles changed.
 
 SourceFiles
     particleForce.C
@@ -91,6 +93,14 @@ public:
     //- Add the force on every owned particle to Su and Sp (override for
     //- a loop without a virtual call per particle)
     virtual void addCoupled(const particleStore& p, vector* Su, scalar* Sp) const;
+
+    //- -1 (default): the contribution may change at any step. A force
+    //- whose Su and Sp do not depend on the particles' state (position,
+    //- velocity) returns a number that it changes whenever its values
+    //- change (e.g. once per fluid step): while every force returns an
+    //- unchanged number and no particle was added, removed, reordered or
+    //- migrated (particleStore::layoutVersion), the cloud keeps its sums
+    virtual label frozenState() const { return -1; }
 };
 
 } // End namespace dem
