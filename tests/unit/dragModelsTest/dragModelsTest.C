@@ -275,6 +275,32 @@ TEST(dragLaws, BeetstraVanDerHoefMonodisperse)
     // By hand: phi = 0.4, Re -> 0: 10*0.4/0.36 + 0.36*(1 + 1.5 sqrt(0.4))
     EXPECT_NEAR(law->F(0, 0.6), 11.1111 + 0.36*1.94868, 1e-4);
     EXPECT_NEAR(law->F(0, 1), 1, 1e-15);
+
+    // The inertial term's powers as exponentials of one logarithm: the
+    // paper's form to round-off from Re 1e-12 to 1e3, and at Re near 0
+    // (the exponent limited, no overflow) the Stokes terms alone
+    for (const scalar alpha : {0.4, 0.55, 0.7, 0.85, 0.99})
+    {
+        const scalar phi = 1 - alpha, a2 = sqr(alpha);
+        const scalar stokes = 10*phi/a2 + a2*(1 + 1.5*std::sqrt(phi));
+        for (scalar Re = 1e-12; Re < 2e3; Re *= 3.7)
+        {
+            const scalar F =
+                stokes
+              + 0.413*Re/(24*a2)
+               *(1/alpha + 3*alpha*phi + 8.4*std::pow(Re, -0.343))
+               /(1 + std::pow(10, 3*phi)*std::pow(Re, -(1 + 4*phi)/2));
+            expectRel(law->F(Re, alpha), F, 1e-13,
+                "Beetstra at alpha " + std::to_string(alpha) + ", Re "
+              + std::to_string(Re));
+        }
+        for (const scalar Re : {1e-300, 1e-200, 1e-100})
+        {
+            expectRel(law->F(Re, alpha), stokes, 1e-15,
+                "Beetstra at alpha " + std::to_string(alpha) + ", Re "
+              + std::to_string(Re));
+        }
+    }
 }
 
 

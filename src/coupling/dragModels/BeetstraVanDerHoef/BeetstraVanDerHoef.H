@@ -147,23 +147,25 @@ public:
         {
             const scalar phi = 1 - alpha;
             const scalar a2 = alpha*alpha;
-            // The inertial term multiplied through by <Re>^((1 + 4 phi)/2),
-            // finite at <Re> = 0, where it vanishes; the powers as
-            // exponentials of one logarithm (10^(3 phi) = e^(3 phi ln 10))
+            const scalar ia2 = 1/a2;
+            // The inertial term's denominator
+            // 1 + 10^(3 phi) <Re>^(-(1 + 4 phi)/2) = 1 + e^x, its powers as
+            // exponentials of one logarithm; for x > 700 (<Re> near 0,
+            // where the term vanishes) e^x is taken at 700 (no overflow)
             scalar inertial = 0;
             if (ReMean > 0)
             {
                 const scalar lnRe = std::log(ReMean);
-                const scalar ReN = std::exp((0.5 + 2*phi)*lnRe);
+                const scalar x = 3*phi*2.302585092994046 - (0.5 + 2*phi)*lnRe;
                 inertial =
-                    0.413/(24*a2)
+                    (0.413/24)*ia2
                    *(
-                        ReMean/alpha + 3*alpha*phi*ReMean
+                        ReMean*(alpha*ia2 + 3*alpha*phi)
                       + 8.4*std::exp(0.657*lnRe)
                     )
-                   *ReN/(ReN + std::exp(3*phi*2.302585092994046));
+                   /(1 + std::exp(x < 700 ? x : 700));
             }
-            return 10*phi/a2 + a2*(1 + 1.5*std::sqrt(phi)) + inertial;
+            return 10*phi*ia2 + a2*(1 + 1.5*std::sqrt(phi)) + inertial;
         }
 
         //- Dimensionless drag F(Re, alpha, y) of a particle of relative

@@ -76,10 +76,11 @@ class dragLaw
         ) const
         {
             const scalar Re = alpha*rho*d*magUr/mu;
-            const scalar KA =
-                3*constant::mathematical::pi*mu*d*alpha
+            // K_B = K_A/alpha: the factor alpha of K_A left out
+            const scalar K =
+                3*constant::mathematical::pi*mu*d
                *law().correlation(Re, alpha, y);
-            return formulation_ == formulation::A ? KA : KA/alpha;
+            return formulation_ == formulation::A ? K*alpha : K;
         }
 
 

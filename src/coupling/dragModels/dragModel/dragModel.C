@@ -68,18 +68,6 @@ Foam::scalar Foam::dragModel::Cd
 }
 
 
-Foam::vector Foam::dragModel::pressureForce
-(
-    const scalar Vp,
-    const vector& gradp,
-    const scalar rho,
-    const vector& g
-) const
-{
-    return formulation_ == formulation::A ? -Vp*gradp : -rho*Vp*g;
-}
-
-
 void Foam::dragModel::diameterRatios
 (
     const labelUList& cell,

@@ -308,7 +308,10 @@ public:
             const vector& gradp,
             const scalar rho,
             const vector& g
-        ) const;
+        ) const
+        {
+            return formulation_ == formulation::A ? -Vp*gradp : -rho*Vp*g;
+        }
 
         //- Local Sauter mean diameter sum(d^3)/sum(d^2) of the particles
         //  of each cell (cell[i] of particle i, -1: not located), and the
