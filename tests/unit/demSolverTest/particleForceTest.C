@@ -5,7 +5,10 @@
 //   buoyancy: exact constant acceleration g (1 - rho_f/rho_p) (1e-12);
 //   the forces' impulse field closes the momentum balance of a collision
 //   in a drag field to round-off (contacts cancel);
-//   a cloud without forces declares no force fields; bad input.
+//   a cloud without forces declares no force fields; bad input;
+//   a frozen force (frozenState) is summed only when it or the particles
+//   changed, with the same trajectories to the bit as when summed at
+//   every step.
 #include "demTestTools.H"
 #include "testDragForce.H"
 
@@ -37,6 +40,49 @@ vector fallInWater(const double dt, const double T)
     cloud->evolveTo(T);
     return cloud->particles().U()[0];
 }
+
+//- A force that depends on the particle's id only: Su = s (id % 3, 1, -2)
+//- 1e-7 N, Sp = s (1 + id % 2) 1e-6 kg/s; frozen (its state, changed by
+//- setScale) or not; counts the calls of addCoupled
+class idForce
+:
+    public dem::particleForce
+{
+    const bool frozen_;
+    scalar scale_;
+    label state_;
+
+public:
+
+    mutable label nSums;
+
+    explicit idForce(const bool frozen)
+    :
+        dem::particleForce("idForce"),
+        frozen_(frozen),
+        scale_(1),
+        state_(0),
+        nSums(0)
+    {}
+
+    dem::forceSuSp calcCoupled(const dem::particleStore& p, const label i)
+    const override
+    {
+        const label k = label(p.id()[i]);
+        return {scale_*1e-7*vector(k % 3, 1, -2), scale_*1e-6*(1 + k % 2)};
+    }
+
+    void addCoupled(const dem::particleStore& p, vector* Su, scalar* Sp)
+    const override
+    {
+        ++nSums;
+        dem::particleForce::addCoupled(p, Su, Sp);
+    }
+
+    label frozenState() const override { return frozen_ ? state_ : -1; }
+
+    void setScale(const scalar s) { scale_ = s; ++state_; }
+};
 
 } // End anonymous namespace
 
@@ -162,4 +208,76 @@ TEST(particleForce, badInput)
     EXPECT_NE(msg.find("rhoFluid"), std::string::npos) << msg;
     msg = errorOf(soft(1e-3, "buoyancy { }"));
     EXPECT_NE(msg.find("rhoFluid"), std::string::npos) << msg;
+}
+
+
+TEST(particleForce, frozenSumsKeptUntilChanged)
+{
+    // The same cloud twice, the force frozen in one: the sums are kept
+    // between the changes of the force or of the particles (insertion,
+    // removal, reordering), and the trajectories are the same to the bit
+    std::unique_ptr<dem::demCloud> cloud[2];
+    idForce* force[2];
+    for (label c = 0; c < 2; ++c)
+    {
+        cloud[c] = makeCloud(materials("linearSpringDashpot", 0.5, 0.3), g);
+        force[c] = new idForce(c == 0);
+        cloud[c]->addForce(autoPtr<dem::particleForce>(force[c]));
+        for (label i = 0; i < 6; ++i)
+        {
+            cloud[c]->addParticle
+            (
+                vector(1.05e-3*i, 0.2e-3*(i % 2), 0), vector(0.01*(i % 3), 0, 0),
+                1e-3, i % 2
+            );
+        }
+    }
+    auto same = [&](const std::string& when)
+    {
+        const dem::particleStore& a = cloud[0]->particles();
+        const dem::particleStore& b = cloud[1]->particles();
+        ASSERT_EQ(a.nOwned(), b.nOwned()) << when;
+        for (label i = 0; i < a.nOwned(); ++i)
+        {
+            EXPECT_EQ(a.id()[i], b.id()[i]) << when;
+            EXPECT_EQ(a.x()[i], b.x()[i]) << when << ", particle " << i;
+            EXPECT_EQ(a.U()[i], b.U()[i]) << when << ", particle " << i;
+        }
+    };
+    auto steps = [&](const label n)
+    {
+        for (label s = 0; s < n; ++s)
+        {
+            for (label c = 0; c < 2; ++c) cloud[c]->step();
+        }
+    };
+    // Once at the start (the first kick reuses it)
+    steps(50);
+    same("frozen");
+    EXPECT_EQ(force[0]->nSums, 1);
+    EXPECT_EQ(force[1]->nSums, 51);
+    for (label c = 0; c < 2; ++c) force[c]->setScale(3);
+    steps(50);
+    same("after a change of the force");
+    EXPECT_EQ(force[0]->nSums, 2);
+    for (label c = 0; c < 2; ++c)
+    {
+        cloud[c]->addParticle(vector(0, 0, 2e-3), Zero, 1e-3, 0);
+    }
+    steps(20);
+    same("after an insertion");
+    EXPECT_EQ(force[0]->nSums, 3);
+    for (label c = 0; c < 2; ++c) cloud[c]->removeParticle(1);
+    steps(20);
+    same("after a removal");
+    EXPECT_EQ(force[0]->nSums, 4);
+    for (label c = 0; c < 2; ++c) cloud[c]->reorderNow();
+    steps(20);
+    same("after a reorder");
+    EXPECT_EQ(force[0]->nSums, 5);
+    EXPECT_EQ(force[1]->nSums, 161);
+    // The force acted: the particles' impulse from it
+    const dem::particleField<vector>& J =
+        cloud[0]->particles().field<vector>("forceImpulse");
+    EXPECT_GT(mag(J.values()[0]), 0);
 }
