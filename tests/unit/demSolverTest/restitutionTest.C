@@ -198,12 +198,16 @@ INSTANTIATE_TEST_SUITE_P
     ::testing::Values
     (
         impactCase{"linearSpringDashpot", 0.1},
+        impactCase{"linearSpringDashpot", 0.2},
+        impactCase{"linearSpringDashpot", 0.25},
         impactCase{"linearSpringDashpot", 0.3},
         impactCase{"linearSpringDashpot", 0.5},
         impactCase{"linearSpringDashpot", 0.75},
         impactCase{"linearSpringDashpot", 0.9},
         impactCase{"linearSpringDashpot", 1.0},
         impactCase{"hertzMindlin", 0.1},
+        impactCase{"hertzMindlin", 0.2},
+        impactCase{"hertzMindlin", 0.25},
         impactCase{"hertzMindlin", 0.3},
         impactCase{"hertzMindlin", 0.5},
         impactCase{"hertzMindlin", 0.75},
@@ -212,7 +216,7 @@ INSTANTIATE_TEST_SUITE_P
     ),
     [](const ::testing::TestParamInfo<impactCase>& i)
     {
-        return i.param.law + "_e" + std::to_string(int(100*i.param.e));
+        return i.param.law + "_e" + std::to_string(lround(100*i.param.e));
     }
 );
 
@@ -253,4 +257,52 @@ TEST(hertzDamping, dimensionlessSolution)
         dem::hertzMindlin::dampingForRestitution(0.3),
         dem::hertzMindlin::dampingForRestitution(0.7)
     );
+}
+
+
+TEST(restitution, dampedPairsKeepTheLastOverlap)
+{
+    // Equal spheres at 1 m/s, ratio 20: past its onset steps a contact of
+    // a pair below dampedRestitution (0.3) goes on as dampedContact with
+    // the last step's overlap, any other as inContact with dv 0
+    for (const std::string law : {"linearSpringDashpot", "hertzMindlin"})
+    {
+        for (const double e : {0.29, 0.31})
+        {
+            const impactCase c{law, e};
+            const body& b = geometries[0];
+            std::ostringstream os;
+            os.precision(17);
+            os  << " collisionTimeRatio 1; timeStep "
+                << contactTime(c, b)/20 << ";";
+            auto cloud = makeCloud(materials(law, e, 0.0) + os.str());
+            cloud->addParticle(vector(0, 0, 0), vector(0.5, 0, 0), b.d1, 0);
+            cloud->addParticle(vector(b.d1 + 1e-6, 0, 0), vector(-0.5, 0, 0), b.d2, 0);
+            const dem::particleStore& p = cloud->particles();
+            auto overlap = [&]()
+            {
+                return b.d1 - mag(p.x()[indexOf(p, 1)] - p.x()[indexOf(p, 0)]);
+            };
+            label inContact = 0;
+            double last = 0;
+            while (inContact < 5)
+            {
+                last = overlap();
+                cloud->step();
+                inContact += overlap() > 0;
+            }
+            ASSERT_EQ(cloud->search().nPairs(), 1);
+            const dem::contactHistory& h = cloud->pairHistory(0);
+            if (e < dem::contactLaw::dampedRestitution)
+            {
+                EXPECT_EQ(h.state, dem::contactHistory::dampedContact) << law;
+                EXPECT_NEAR(h.dv, last, 1e-12*b.d1) << law;
+            }
+            else
+            {
+                EXPECT_EQ(h.state, dem::contactHistory::inContact) << law;
+                EXPECT_EQ(h.dv, 0) << law;
+            }
+        }
+    }
 }

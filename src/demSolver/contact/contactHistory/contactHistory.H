@@ -15,7 +15,10 @@ Description
       step's force (linear law);
     - lastStepDue: the force vanishes within the last step; dv is the
       normal velocity change [m/s] of the step after it;
-    - inContact: dv unused (0).
+    - inContact: dv unused (0);
+    - dampedContact: in contact, a strongly damped pair (e below
+      contactLaw::dampedRestitution) whose ordinary steps take the
+      dashpot's own lag; dv is the overlap at the last step [m].
     Histories are kept by the cloud, keyed by the particles' global ids
     (and wall and feature for walls).
 \*---------------------------------------------------------------------------*/
@@ -34,6 +37,7 @@ struct contactHistory
     //- Normal states
     enum : label
     {
+        dampedContact = -2,
         newContact = -1,
         inContact = 0,
         firstStepDone = 1,

@@ -66,6 +66,8 @@ void Foam::dem::contactLaw::otherStep
     const scalar eta,
     const scalar etaD,
     const scalar lag,
+    const scalar own,
+    const bool damped,
     const scalar dt,
     const scalar kt,
     const scalar etaT,
@@ -73,42 +75,47 @@ void Foam::dem::contactLaw::otherStep
 )
 {
     const scalar m = g.mEff, hs = 0.5*dt, v = g.vn;
+    const label in =
+        damped ? contactHistory::dampedContact : contactHistory::inContact;
     if (h.state > contactHistory::inContact)
     {
         // The force the last step set (firstStepDone of the Hertz law,
         // secondStepDone and lastStepDue of the linear law)
         const scalar f = m*h.dv/dt;
-        h.state = contactHistory::inContact;
-        h.dv = 0;
+        h.state = in;
+        h.dv = damped ? g.delta : 0;
         r = {f, f, kt, etaT};
         return;
     }
-    if (h.state != contactHistory::inContact)
-    {
-        h.state = contactHistory::inContact;
-        h.dv = 0;
-    }
+    // The last overlap, where kept (dampedContact)
+    const scalar last = h.state == contactHistory::dampedContact ? h.dv : 0;
+    h.state = in;
+    h.dv = damped ? g.delta : 0;
     const scalar fu = fe + eta*v;
     const scalar rate = (ke + etaD*v)*v - eta*max(fu, scalar(0))/m;
-    const bool last = g.delta + v*dt <= 0;
+    const bool end = g.delta + v*dt <= 0;
     scalar f = fu;
     if (eta <= 0)
     {
         // Undamped: velocity Verlet's symplectic sampling (energy)
         f = max(fu, scalar(0));
     }
-    else if (last || fu <= mag(rate)*hs)
+    else if (end || fu <= mag(rate)*hs)
     {
         // The force vanishes where q = fe/eta + v does: q is monotone near
         // the end (the Hertz dashpot force is not; it returns to zero from
         // below as the overlap closes)
-        scalar lo = -hs, hi = last ? 3*hs : hs;
+        scalar lo = -hs, hi = end ? 3*hs : hs;
         const scalar q = fu/eta;
         const scalar qRate = (ke - fe*etaD/eta)*v/eta - max(fu, scalar(0))/m;
         if (qRate < 0) hi = min(hi, -q/qRate);
         else if (qRate > 0) lo = max(lo, -q/qRate);
         else if (q <= 0) hi = lo;
         f = clippedLinearImpulse(fu, rate, lo, hi, dt);
+    }
+    else if (last > 0)
+    {
+        f = dampedForce(fu, v, ke, eta, m, dt, lag, own, g.delta - last);
     }
     else
     {

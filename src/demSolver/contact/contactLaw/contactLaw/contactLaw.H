@@ -132,23 +132,37 @@ protected:
         const scalar dt
     );
 
+    //- Whether the force fu [N] of a step of the linear law in contact is
+    //- that of an ordinary step: above half its elastic part fe = fu - eta
+    //- v (far from its end, where the dashpot's pull cancels the spring)
+    //- and not vanishing within 3/2 steps at the spring's rate ke v
+    static inline bool ordinaryForceLevel
+    (
+        const scalar fu,
+        const scalar eta,
+        const scalar ke,
+        const scalar v,
+        const scalar dt
+    )
+    {
+        return fu + std::min(eta*v, 1.5*dt*ke*v) > 0;
+    }
+
     //- Whether a step of the linear law is an ordinary one: in contact at
-    //- the last step, the force fu above half its elastic part fe (far
-    //- from its end, where the dashpot's pull cancels the spring) and not
-    //- vanishing within 3/2 steps at the spring's rate ke v
+    //- the last step and an ordinary force level
     static inline bool ordinaryStep
     (
         const contactHistory& h,
         const scalar fu,
-        const scalar fe,
+        const scalar eta,
         const scalar ke,
         const scalar v,
         const scalar dt
     )
     {
         return
-            h.state == contactHistory::inContact && fu + fu > fe
-         && fu + 1.5*dt*ke*v > 0;
+            h.state == contactHistory::inContact
+         && ordinaryForceLevel(fu, eta, ke, v, dt);
     }
 
     //- Whether the contact began within the last step: new, approaching,
@@ -185,6 +199,28 @@ protected:
         return fu - lag*dt*dt*(ke*eta*v)/m;
     }
 
+    //- Force of an ordinary step of a strongly damped pair
+    //- (dampedContact): ordinaryForce and the dashpot's own lag,
+    //- fu + eta (own b (v_h - v) - lag a v), a = ke dt^2/m*, b = eta dt/m*,
+    //- from the last step's mean speed v_h = D/dt, D the overlap's change
+    //- over the last step [m] (own: the law's weight)
+    static inline scalar dampedForce
+    (
+        const scalar fu,
+        const scalar v,
+        const scalar ke,
+        const scalar eta,
+        const scalar m,
+        const scalar dt,
+        const scalar lag,
+        const scalar own,
+        const scalar D
+    )
+    {
+        const scalar vdt = v*dt;
+        return fu + eta*(own*eta*(D - vdt) - lag*ke*dt*vdt)/m;
+    }
+
     //- The first step's force from the two-body impulses J from the
     //- onset to the step's end and J2 over the second step's interval
     //- [N s], the overlap excess eps [m] and the damping eta [kg/s];
@@ -206,8 +242,9 @@ protected:
     //- Any other step that is not ordinary (the force a previous step set,
     //- the linearised end, or an ordinary force): elastic force fe [N]
     //- and its derivative ke [N/m], damping coefficient eta [kg/s] and its
-    //- derivative etaD [kg/s/m] at the current overlap, the law's lag
-    //- coefficient of ordinaryForce
+    //- derivative etaD [kg/s/m] at the current overlap, the law's lag and
+    //- own-lag weights (ordinaryForce, dampedForce), whether the pair is
+    //- strongly damped (the contact then goes on as dampedContact)
     static void otherStep
     (
         const contactGeometry& g,
@@ -217,6 +254,8 @@ protected:
         const scalar eta,
         const scalar etaD,
         const scalar lag,
+        const scalar own,
+        const bool damped,
         const scalar dt,
         const scalar kt,
         const scalar etaT,
@@ -226,6 +265,10 @@ protected:
 public:
 
     TypeName("contactLaw");
+
+    //- Pairs whose restitution is below this keep the dashpot's own lag
+    //- in their ordinary steps (dampedContact; see the class description)
+    static constexpr scalar dampedRestitution = 0.3;
 
     declareRunTimeSelectionTable
     (

@@ -130,10 +130,25 @@ void Foam::dem::hertzMindlin::otherHertzStep
     const scalar etaT = c.etaTRatio*cn;
     if (C <= 0 || !startsInStep(g, h, dt))
     {
+        const scalar fe = K*g.delta*sd, fu = fe + cn*g.vn, ke = 1.5*K*sd;
+        if (h.state == contactHistory::dampedContact && fu + fu > fe)
+        {
+            const scalar f = max
+            (
+                dampedForce
+                (
+                    fu, g.vn, ke, cn, g.mEff, dt, lag, own, g.delta - h.dv
+                ),
+                scalar(0)
+            );
+            h.dv = g.delta;
+            r = {f, f, kt, etaT};
+            return;
+        }
         otherStep
         (
-            g, h, K*g.delta*sd, 1.5*K*sd, cn, 0.25*cn/g.delta, lag, dt, kt,
-            etaT, r
+            g, h, fe, ke, cn, 0.25*cn/g.delta, lag, own,
+            c.e < dampedRestitution, dt, kt, etaT, r
         );
         return;
     }

@@ -69,8 +69,10 @@ class hertzMindlin
     scalar etaTRatio_;
     scalar impactVelocity_;
 
-    //- Lag coefficient of the ordinary steps' dashpot (see contactLaw)
+    //- Lag coefficient of the ordinary steps' dashpot and weight of its
+    //- own lag in a strongly damped pair (see contactLaw)
     static constexpr scalar lag = 13.0/24.0;
+    static constexpr scalar own = 5.0/12.0;
 
 public:
 

@@ -216,13 +216,42 @@ Foam::scalar Foam::dem::linearSpringDashpot::endStep
 )
 {
     // The two-body solution through this overlap and the last one: the
-    // last step's mean speed is the predicted one less the half step of
-    // the contact's own force at the last step (estimated from this one
-    // and its rate); its speed u0 now and its force F0
-    const scalar m = g.mEff, gamma = 0.5*eta/m, w0 = std::sqrt(k/m);
-    const scalar delta = g.delta, v = g.vn, fu = k*delta + eta*v;
-    const scalar fLast = max(fu - dt*(k*v - eta*fu/m), scalar(0));
-    const scalar vh = v + 0.5*dt*fLast/m, last = delta - vh*dt;
+    // last kept (dampedContact) or from the predicted speed less the half
+    // step of the contact's own force at the last step (estimated from
+    // this one and its rate)
+    const scalar m = g.mEff, delta = g.delta, v = g.vn, fu = k*delta + eta*v;
+    const bool damped = h.state == contactHistory::dampedContact;
+    scalar last = h.dv;
+    if (damped)
+    {
+        h.dv = delta;
+    }
+    else
+    {
+        const scalar fLast = max(fu - dt*(k*v - eta*fu/m), scalar(0));
+        last = delta - (v + 0.5*dt*fLast/m)*dt;
+    }
+    const scalar D = delta - last;
+    // Its force now and at the next step, F0 and F1, in units m*/dt^2:
+    // series in a = k dt^2/m* and b = eta dt/m* to second order, their
+    // remainders below (a + b)^3 (delta + |D|) for a + b < 0.6. Both
+    // positive: the force does not vanish within the step (it has at most
+    // one zero in less than half a period), the ordinary force
+    const scalar im = 1/m, a = k*dt*dt*im, b = eta*dt*im, s = a + b;
+    const scalar tol = s*s*s*(delta + mag(D));
+    if
+    (
+        s < 0.6
+     && delta*a*(1 - 0.5*b) + D*b*(1 - 0.5*b + a/6) > tol
+     && delta*a*(1 - a - 1.5*b) + D*(a + b - (4.0/3.0)*a*b - 1.5*b*b) > tol
+    )
+    {
+        return
+            damped
+          ? dampedForce(fu, v, k, eta, m, dt, lag, own, D)
+          : ordinaryForce(fu, v, k, eta, m, dt, lag);
+    }
+    const scalar gamma = 0.5*eta/m, w0 = std::sqrt(k/m);
     scalar S, Su;
     onsetMotion(gamma, w0, -dt, S, Su);
     const scalar u0 = (last - delta*(Su + 2*gamma*S))/S;
@@ -236,11 +265,15 @@ Foam::scalar Foam::dem::linearSpringDashpot::endStep
     const scalar te = forceZero(gamma, w0, F0, F0*gamma + k*u0 - eta*F0/m);
     if (te >= dt)
     {
-        return ordinaryForce(fu, v, k, eta, m, dt, lag);
+        return
+            damped
+          ? dampedForce(fu, v, k, eta, m, dt, lag, own, D)
+          : ordinaryForce(fu, v, k, eta, m, dt, lag);
     }
     onsetMotion(gamma, w0, te, S, Su);
     const scalar ue = u0*Su - delta*w0*w0*S;
     const scalar xNext = delta*(Su + 2*gamma*S) + u0*S + ue*(dt - te);
+    const scalar vh = D/dt;
     if (xNext <= 0)
     {
         // Apart at the next step: the final speed now
@@ -273,13 +306,40 @@ void Foam::dem::linearSpringDashpot::otherLinearStep
     {
         onsetSteps(g, h, etaN, c.kn, dt, f);
     }
-    else if (etaN > 0 && h.state == contactHistory::inContact)
+    else if
+    (
+        etaN > 0
+     && (
+            h.state == contactHistory::inContact
+         || h.state == contactHistory::dampedContact
+        )
+    )
     {
-        f = endStep(g, h, etaN, c.kn, dt);
+        const scalar fu = c.kn*g.delta + etaN*g.vn;
+        if
+        (
+            h.state == contactHistory::dampedContact
+         && ordinaryForceLevel(fu, etaN, c.kn, g.vn, dt)
+        )
+        {
+            f = dampedForce
+            (
+                fu, g.vn, c.kn, etaN, g.mEff, dt, lag, own, g.delta - h.dv
+            );
+            h.dv = g.delta;
+        }
+        else
+        {
+            f = endStep(g, h, etaN, c.kn, dt);
+        }
     }
     else
     {
-        otherStep(g, h, c.kn*g.delta, c.kn, etaN, 0, lag, dt, c.kt, etaT, r);
+        otherStep
+        (
+            g, h, c.kn*g.delta, c.kn, etaN, 0, lag, own,
+            c.e < dampedRestitution, dt, c.kt, etaT, r
+        );
         return;
     }
     f = max(f, scalar(0));

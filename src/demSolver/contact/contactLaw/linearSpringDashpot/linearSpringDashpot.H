@@ -68,8 +68,10 @@ class linearSpringDashpot
 {
     scalar etaTRatio_;
 
-    //- Lag coefficient of the ordinary steps' dashpot (see contactLaw)
+    //- Lag coefficient of the ordinary steps' dashpot and weight of its
+    //- own lag in a strongly damped pair (see contactLaw)
     static constexpr scalar lag = 5.0/12.0;
+    static constexpr scalar own = 5.0/6.0;
 
     //- A step that is not ordinary (see contactLaw)
     void otherLinearStep
@@ -106,7 +108,7 @@ class linearSpringDashpot
 
     //- Force [N] of a damped step in contact that is not ordinary, from
     //- the two-body solution through this overlap and the last (see
-    //- contactLaw)
+    //- contactLaw); keeps this overlap in a dampedContact
     static scalar endStep
     (
         const contactGeometry& g,
@@ -165,7 +167,7 @@ public:
         const scalar etaN = c.damping*std::sqrt(g.mEff);
         const scalar fe = c.kn*g.delta;
         const scalar fu = fe + etaN*g.vn;
-        if (ordinaryStep(h, fu, fe, c.kn, g.vn, dt))
+        if (ordinaryStep(h, fu, etaN, c.kn, g.vn, dt))
         {
             const scalar f =
                 ordinaryForce(fu, g.vn, c.kn, etaN, g.mEff, dt, lag);
