@@ -3,10 +3,10 @@
 // ... 15): the measured restitution equals the requested e, and the
 // linear law's overlap duration equals the analytic one (tolerances in
 // phaseSwept, what the laws guarantee, doc/demProperties.md), for both
-// laws,
-// equal spheres, size ratio 3, size ratio 5 with two phases, and a wall, at
-// 20 and 50 steps per collision time of that contact (the law's
-// collisionTime of the pair's effective mass and radius).
+// laws, e on both sides of contactLaw::dampedRestitution, equal spheres,
+// size ratio 3, size ratio 5 with two phases, and a wall, at 20, 30 and
+// 50 steps per collision time of that contact (the law's collisionTime of
+// the pair's effective mass and radius).
 #include "demTestTools.H"
 #include "hertzMindlin.H"
 #include "linearSpringDashpot.H"
@@ -147,21 +147,21 @@ TEST_P(restitution, phaseSwept)
 {
     const impactCase c = GetParam();
     const bool linear = c.law == "linearSpringDashpot";
-    for (const double ratio : {20.0, 50.0})
+    for (const double ratio : {20.0, 30.0, 50.0})
     {
-        // Worst relative errors of e over the phases (measured, then the
-        // tolerance), ratio 20: linear 0.53 % for e = 0.1 (0.75 %) and
-        // 0.06 % for e >= 0.3 (0.1 %), Hertz 1.10 % and 0.16 % (1.5 %,
-        // 0.25 %); ratio 50: linear 0.41 % and 0.04 % (0.5 %, 0.05 %),
-        // Hertz 0.19 % and 0.03 % (0.25 %, 0.05 %). Linear law's overlap
-        // duration: 1.88 % for e = 0.1 at ratio 20 (2.5 %), else 0.33 %
-        // (0.4 %)
-        const bool low = c.e < 0.3;
+        // Worst relative errors of e over the phases and geometries
+        // (measured, then the tolerance), ratio 20, 30, 50: linear 0.116,
+        // 0.081, 0.036 % (0.15, 0.1, 0.05 %) for every e; Hertz, e < 0.3
+        // (the pairs with the dashpot's own lag) 0.414, 0.106, 0.047 %
+        // (0.5, 0.15, 0.06 %), e >= 0.3 0.160, 0.079, 0.025 % (0.2, 0.15,
+        // 0.06 %). Linear law's overlap duration: 0.50, 0.16, 0.056 %
+        // (0.6, 0.2, 0.075 %)
+        const bool low = c.e < dem::contactLaw::dampedRestitution;
         const double eTol =
-            ratio > 20
-          ? (low ? (linear ? 0.005 : 0.0025) : 0.0005)
-          : (low ? (linear ? 0.0075 : 0.015) : (linear ? 0.001 : 0.0025));
-        const double tTol = (ratio > 20 || !low) ? 0.004 : 0.025;
+            linear
+          ? (ratio < 25 ? 0.0015 : (ratio < 40 ? 0.001 : 0.0005))
+          : (ratio < 25 ? (low ? 0.005 : 0.002) : (ratio < 40 ? 0.0015 : 0.0006));
+        const double tTol = ratio < 25 ? 0.006 : (ratio < 40 ? 0.002 : 0.00075);
         for (int k = 0; k < 4; ++k)
         {
             const body& b = geometries[k];
@@ -263,8 +263,9 @@ TEST(hertzDamping, dimensionlessSolution)
 TEST(restitution, dampedPairsKeepTheLastOverlap)
 {
     // Equal spheres at 1 m/s, ratio 20: past its onset steps a contact of
-    // a pair below dampedRestitution (0.3) goes on as dampedContact with
-    // the last step's overlap, any other as inContact with dv 0
+    // a pair below dampedRestitution (0.3) goes on as dampedContact,
+    // keeping the overlap of its last evaluation (this step's) for the
+    // next step, any other as inContact with dv 0
     for (const std::string law : {"linearSpringDashpot", "hertzMindlin"})
     {
         for (const double e : {0.29, 0.31})
@@ -284,10 +285,8 @@ TEST(restitution, dampedPairsKeepTheLastOverlap)
                 return b.d1 - mag(p.x()[indexOf(p, 1)] - p.x()[indexOf(p, 0)]);
             };
             label inContact = 0;
-            double last = 0;
             while (inContact < 5)
             {
-                last = overlap();
                 cloud->step();
                 inContact += overlap() > 0;
             }
@@ -296,7 +295,7 @@ TEST(restitution, dampedPairsKeepTheLastOverlap)
             if (e < dem::contactLaw::dampedRestitution)
             {
                 EXPECT_EQ(h.state, dem::contactHistory::dampedContact) << law;
-                EXPECT_NEAR(h.dv, last, 1e-12*b.d1) << law;
+                EXPECT_NEAR(h.dv, overlap(), 1e-12*b.d1) << law;
             }
             else
             {

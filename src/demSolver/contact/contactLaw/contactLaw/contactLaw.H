@@ -37,11 +37,17 @@ Description
     f_{n-1}), v_h the last step's mean speed, have the exact flow's
     eigenvalues exp((-gamma +- i omega_d) dt) (less velocity Verlet's own
     frequency error, so that e = 1 keeps velocity Verlet's force). Its
-    term in b = eta dt/m*, 5b/6 (v_h - v) (the dashpot's own lag), is not
-    taken: it needs v_h, the overlap of the last step kept in the history,
-    in every step and costs 5 % of a resting bed's step
-    (doc/performance.md); without it the linear law's e = 0.1 is within
-    0.53 % at collisionTimeRatio 20 instead of 0.12 %. The jerk of
+    term in b = eta dt/m*, own b (v_h - v) (the dashpot's own lag; own =
+    5/6, Hertz at half that weight, 5/12), needs v_h, the last overlap
+    kept in the history, in every step: only strongly damped pairs, e
+    below dampedRestitution = 0.3, take it (dampedForce); their contacts
+    go on after the onset steps in the state dampedContact (the same test
+    of the state that selects an ordinary step sends them out of line), so
+    the other pairs' ordinary steps do not change. The term is O(b^2) in
+    e: for e >= 0.3 (b <= 2 pi zeta/20 = 0.16 at collisionTimeRatio 20)
+    it changes the linear law's phase-swept e by less than 0.05 %, for
+    e = 0.1 it brings the worst error at ratio 20 from 0.53 % to 0.12 %
+    (and at ratios 30 to 50 from up to 0.66 % to 0.05 %). The jerk of
     the contact's own dashpot taken through its force would stiffen a
     contact that carries a steady load (a resting bed) by 13/24 (eta
     dt/m*)^2, 8 % for e = 0.1 at collisionTimeRatio 20; the speeds above
@@ -65,13 +71,18 @@ Description
       eta eps/(2 dt), the dashpot's response to the half of eps/dt that
       the third step's predicted velocity carries.
     - The end of a contact. Linear law: the two-body solution through the
-      current overlap and the last one (from the predicted speed less the
-      half step of the contact's own force at the last step, that force
-      estimated from the current one and its rate) gives the time at
-      which the force vanishes; when
+      current overlap and the last one (kept in a dampedContact, else from
+      the predicted speed less the half step of the contact's own force at
+      the last step, that force estimated from the current one and its
+      rate) gives the time at which the force vanishes; when
       that is within the step, the step's force puts the next overlap on
       that solution and the next step's force gives its final speed (one
-      step when the bodies will be apart at the next step). Hertz: the
+      step when the bodies will be apart at the next step). Before its
+      closed forms (exp, sincos, atan2) a series of the solution's force
+      now and at the next step, to second order in a and b with a bound
+      on the remainder, shows most lightly loaded contacts of a resting
+      bed positive over the step: they take the ordinary force, as the
+      closed forms would give them. Hertz: the
       mean over the step
       of the force linearised in time, cut at zero and where q = f_e/eta
       + v (linearised) vanishes; when the bodies will be apart at the

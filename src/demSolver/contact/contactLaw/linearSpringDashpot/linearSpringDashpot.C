@@ -234,22 +234,31 @@ Foam::scalar Foam::dem::linearSpringDashpot::endStep
     const scalar D = delta - last;
     // Its force now and at the next step, F0 and F1, in units m*/dt^2:
     // series in a = k dt^2/m* and b = eta dt/m* to second order, their
-    // remainders below (a + b)^3 (delta + |D|) for a + b < 0.6. Both
-    // positive: the force does not vanish within the step (it has at most
-    // one zero in less than half a period), the ordinary force
+    // remainders below (a + b)^3 (delta + |D|) for a + b < 0.6. F0 below
+    // zero: the force has vanished (as below, 0). Both positive: it does
+    // not vanish within the step (it has at most one zero in less than
+    // half a period), the ordinary force
     const scalar im = 1/m, a = k*dt*dt*im, b = eta*dt*im, s = a + b;
-    const scalar tol = s*s*s*(delta + mag(D));
-    if
-    (
-        s < 0.6
-     && delta*a*(1 - 0.5*b) + D*b*(1 - 0.5*b + a/6) > tol
-     && delta*a*(1 - a - 1.5*b) + D*(a + b - (4.0/3.0)*a*b - 1.5*b*b) > tol
-    )
+    if (s < 0.6)
     {
-        return
-            damped
-          ? dampedForce(fu, v, k, eta, m, dt, lag, own, D)
-          : ordinaryForce(fu, v, k, eta, m, dt, lag);
+        const scalar tol = s*s*s*(delta + mag(D));
+        const scalar F0s = delta*a*(1 - 0.5*b) + D*b*(1 - 0.5*b + a/6);
+        if (F0s < -tol)
+        {
+            return 0;
+        }
+        if
+        (
+            F0s > tol
+         && delta*a*(1 - a - 1.5*b) + D*(a + b - (4.0/3.0)*a*b - 1.5*b*b)
+          > tol
+        )
+        {
+            return
+                damped
+              ? dampedForce(fu, v, k, eta, m, dt, lag, own, D)
+              : ordinaryForce(fu, v, k, eta, m, dt, lag);
+        }
     }
     const scalar gamma = 0.5*eta/m, w0 = std::sqrt(k/m);
     scalar S, Su;
