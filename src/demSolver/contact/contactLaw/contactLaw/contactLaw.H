@@ -46,8 +46,9 @@ Description
     the other pairs' ordinary steps do not change. The term is O(b^2) in
     e: for e >= 0.3 (b <= 2 pi zeta/20 = 0.16 at collisionTimeRatio 20)
     it changes the linear law's phase-swept e by less than 0.05 %, for
-    e = 0.1 it brings the worst error at ratio 20 from 0.53 % to 0.12 %
-    (and at ratios 30 to 50 from up to 0.66 % to 0.05 %). The jerk of
+    e = 0.1 it brings the worst error at ratio 20 from 0.53 % to 0.12 %,
+    at ratio 50 from 0.41 % to 0.04 % (at ratio 30, in a two-body model of
+    the law, from 0.66 % to 0.08 %). The jerk of
     the contact's own dashpot taken through its force would stiffen a
     contact that carries a steady load (a resting bed) by 13/24 (eta
     dt/m*)^2, 8 % for e = 0.1 at collisionTimeRatio 20; the speeds above
