@@ -41,9 +41,10 @@ Description
     5/6, Hertz at half that weight, 5/12), needs v_h, the last overlap
     kept in the history, in every step: only strongly damped pairs, e
     below dampedRestitution = 0.3, take it (dampedForce); their contacts
-    go on after the onset steps in the state dampedContact (the same test
-    of the state that selects an ordinary step sends them out of line), so
-    the other pairs' ordinary steps do not change. The term is O(b^2) in
+    go on after the onset steps in the state dampedContact (the test of
+    the state that selects an ordinary step fails for them, and a second
+    test takes their ordinary step), so the other pairs' ordinary steps do
+    not change. The term is O(b^2) in
     e: for e >= 0.3 (b <= 2 pi zeta/20 = 0.16 at collisionTimeRatio 20)
     it changes the linear law's phase-swept e by less than 0.05 %, for
     e = 0.1 it brings the worst error at ratio 20 from 0.53 % to 0.12 %,

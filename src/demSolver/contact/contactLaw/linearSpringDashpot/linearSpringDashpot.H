@@ -174,6 +174,24 @@ public:
             r = {f, f, c.kt, c.etaTRatio*etaN};
             return;
         }
+        if
+        (
+            h.state == contactHistory::dampedContact
+         && ordinaryForceLevel(fu, etaN, c.kn, g.vn, dt)
+        )
+        {
+            const scalar f = max
+            (
+                dampedForce
+                (
+                    fu, g.vn, c.kn, etaN, g.mEff, dt, lag, own, g.delta - h.dv
+                ),
+                scalar(0)
+            );
+            h.dv = g.delta;
+            r = {f, f, c.kt, c.etaTRatio*etaN};
+            return;
+        }
         otherLinearStep(g, c, h, dt, r);
     }
 
