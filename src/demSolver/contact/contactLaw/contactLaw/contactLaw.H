@@ -37,11 +37,19 @@ Description
     f_{n-1}), v_h the last step's mean speed, have the exact flow's
     eigenvalues exp((-gamma +- i omega_d) dt) (less velocity Verlet's own
     frequency error, so that e = 1 keeps velocity Verlet's force). Its
-    term in b = eta dt/m*, 5b/6 (v_h - v) (the dashpot's own lag), is not
-    taken: it needs v_h, the overlap of the last step kept in the history,
-    in every step and costs 5 % of a resting bed's step
-    (doc/performance.md); without it the linear law's e = 0.1 is within
-    0.53 % at collisionTimeRatio 20 instead of 0.12 %. The jerk of
+    term in b = eta dt/m*, own b (v_h - v) (the dashpot's own lag; own =
+    5/6, Hertz at half that weight, 5/12), needs v_h, the last overlap
+    kept in the history, in every step: only strongly damped pairs, e
+    below dampedRestitution = 0.3, take it (dampedForce); their contacts
+    go on after the onset steps in the state dampedContact (the test of
+    the state that selects an ordinary step fails for them, and a second
+    test takes their ordinary step), so the other pairs' ordinary steps do
+    not change. The term is O(b^2) in
+    e: for e >= 0.3 (b <= 2 pi zeta/20 = 0.16 at collisionTimeRatio 20)
+    it changes the linear law's phase-swept e by less than 0.05 %, for
+    e = 0.1 it brings the worst error at ratio 20 from 0.53 % to 0.12 %,
+    at ratio 50 from 0.41 % to 0.04 % (at ratio 30, in a two-body model of
+    the law, from 0.66 % to 0.08 %). The jerk of
     the contact's own dashpot taken through its force would stiffen a
     contact that carries a steady load (a resting bed) by 13/24 (eta
     dt/m*)^2, 8 % for e = 0.1 at collisionTimeRatio 20; the speeds above
@@ -65,13 +73,18 @@ Description
       eta eps/(2 dt), the dashpot's response to the half of eps/dt that
       the third step's predicted velocity carries.
     - The end of a contact. Linear law: the two-body solution through the
-      current overlap and the last one (from the predicted speed less the
-      half step of the contact's own force at the last step, that force
-      estimated from the current one and its rate) gives the time at
-      which the force vanishes; when
+      current overlap and the last one (kept in a dampedContact, else from
+      the predicted speed less the half step of the contact's own force at
+      the last step, that force estimated from the current one and its
+      rate) gives the time at which the force vanishes; when
       that is within the step, the step's force puts the next overlap on
       that solution and the next step's force gives its final speed (one
-      step when the bodies will be apart at the next step). Hertz: the
+      step when the bodies will be apart at the next step). Before its
+      closed forms (exp, sincos, atan2) a series of the solution's force
+      now and at the next step, to second order in a and b with a bound
+      on the remainder, shows most lightly loaded contacts of a resting
+      bed positive over the step: they take the ordinary force, as the
+      closed forms would give them. Hertz: the
       mean over the step
       of the force linearised in time, cut at zero and where q = f_e/eta
       + v (linearised) vanishes; when the bodies will be apart at the
@@ -132,23 +145,37 @@ protected:
         const scalar dt
     );
 
+    //- Whether the force fu [N] of a step of the linear law in contact is
+    //- that of an ordinary step: above half its elastic part fe = fu - eta
+    //- v (far from its end, where the dashpot's pull cancels the spring)
+    //- and not vanishing within 3/2 steps at the spring's rate ke v
+    static inline bool ordinaryForceLevel
+    (
+        const scalar fu,
+        const scalar eta,
+        const scalar ke,
+        const scalar v,
+        const scalar dt
+    )
+    {
+        return fu + std::min(eta*v, 1.5*dt*ke*v) > 0;
+    }
+
     //- Whether a step of the linear law is an ordinary one: in contact at
-    //- the last step, the force fu above half its elastic part fe (far
-    //- from its end, where the dashpot's pull cancels the spring) and not
-    //- vanishing within 3/2 steps at the spring's rate ke v
+    //- the last step and an ordinary force level
     static inline bool ordinaryStep
     (
         const contactHistory& h,
         const scalar fu,
-        const scalar fe,
+        const scalar eta,
         const scalar ke,
         const scalar v,
         const scalar dt
     )
     {
         return
-            h.state == contactHistory::inContact && fu + fu > fe
-         && fu + 1.5*dt*ke*v > 0;
+            h.state == contactHistory::inContact
+         && ordinaryForceLevel(fu, eta, ke, v, dt);
     }
 
     //- Whether the contact began within the last step: new, approaching,
@@ -185,6 +212,28 @@ protected:
         return fu - lag*dt*dt*(ke*eta*v)/m;
     }
 
+    //- Force of an ordinary step of a strongly damped pair
+    //- (dampedContact): ordinaryForce and the dashpot's own lag,
+    //- fu + eta (own b (v_h - v) - lag a v), a = ke dt^2/m*, b = eta dt/m*,
+    //- from the last step's mean speed v_h = D/dt, D the overlap's change
+    //- over the last step [m] (own: the law's weight)
+    static inline scalar dampedForce
+    (
+        const scalar fu,
+        const scalar v,
+        const scalar ke,
+        const scalar eta,
+        const scalar m,
+        const scalar dt,
+        const scalar lag,
+        const scalar own,
+        const scalar D
+    )
+    {
+        const scalar vdt = v*dt;
+        return fu + eta*(own*eta*(D - vdt) - lag*ke*dt*vdt)/m;
+    }
+
     //- The first step's force from the two-body impulses J from the
     //- onset to the step's end and J2 over the second step's interval
     //- [N s], the overlap excess eps [m] and the damping eta [kg/s];
@@ -206,8 +255,9 @@ protected:
     //- Any other step that is not ordinary (the force a previous step set,
     //- the linearised end, or an ordinary force): elastic force fe [N]
     //- and its derivative ke [N/m], damping coefficient eta [kg/s] and its
-    //- derivative etaD [kg/s/m] at the current overlap, the law's lag
-    //- coefficient of ordinaryForce
+    //- derivative etaD [kg/s/m] at the current overlap, the law's lag and
+    //- own-lag weights (ordinaryForce, dampedForce), whether the pair is
+    //- strongly damped (the contact then goes on as dampedContact)
     static void otherStep
     (
         const contactGeometry& g,
@@ -217,6 +267,8 @@ protected:
         const scalar eta,
         const scalar etaD,
         const scalar lag,
+        const scalar own,
+        const bool damped,
         const scalar dt,
         const scalar kt,
         const scalar etaT,
@@ -226,6 +278,10 @@ protected:
 public:
 
     TypeName("contactLaw");
+
+    //- Pairs whose restitution is below this keep the dashpot's own lag
+    //- in their ordinary steps (dampedContact; see the class description)
+    static constexpr scalar dampedRestitution = 0.3;
 
     declareRunTimeSelectionTable
     (
