@@ -68,6 +68,27 @@ struct lawCall<Foam::dem::contactLaw>
     }
 };
 
+//- Call loop with the law as its exact type where the loops are
+//- instantiated for it (its evaluate inlined), else as contactLaw (its
+//- virtual functions)
+template<class Loop>
+void withLawType(const Foam::dem::contactLaw& law, Loop&& loop)
+{
+    using namespace Foam::dem;
+    if (typeid(law) == typeid(linearSpringDashpot))
+    {
+        loop(static_cast<const linearSpringDashpot&>(law));
+    }
+    else if (typeid(law) == typeid(hertzMindlin))
+    {
+        loop(static_cast<const hertzMindlin&>(law));
+    }
+    else
+    {
+        loop(law);
+    }
+}
+
 //- Remove slot i of a compressed row list (start: offsets, one more than
 //- slots) as particleStore::remove does: the last slot's entries take it
 template<class T>
@@ -396,19 +417,7 @@ void Foam::dem::demCloud::computeForces()
 
 void Foam::dem::demCloud::pairForces()
 {
-    const contactLaw& law = law_();
-    if (typeid(law) == typeid(linearSpringDashpot))
-    {
-        pairForcesT(static_cast<const linearSpringDashpot&>(law));
-    }
-    else if (typeid(law) == typeid(hertzMindlin))
-    {
-        pairForcesT(static_cast<const hertzMindlin&>(law));
-    }
-    else
-    {
-        pairForcesT(law);
-    }
+    withLawType(law_(), [this](const auto& law) { pairForcesT(law); });
 }
 
 
@@ -539,19 +548,7 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
 void Foam::dem::demCloud::wallForces()
 {
     if (walls_.empty()) return;
-    const contactLaw& law = law_();
-    if (typeid(law) == typeid(linearSpringDashpot))
-    {
-        wallForcesT(static_cast<const linearSpringDashpot&>(law));
-    }
-    else if (typeid(law) == typeid(hertzMindlin))
-    {
-        wallForcesT(static_cast<const hertzMindlin&>(law));
-    }
-    else
-    {
-        wallForcesT(law);
-    }
+    withLawType(law_(), [this](const auto& law) { wallForcesT(law); });
 }
 
 
