@@ -95,11 +95,10 @@ def gather(run):
         t99=float(t[np.argmax(reach)] - info["openTime"]) if reach.any()
         else float("nan"),
         nBeads=nBeads, deltaT=dt,
-        # The record starts at the opening: the fill before it at the
-        # settled bed's count (an upper bound of the fill's steps)
-        particleSteps=float(n[0]*info["openTime"]/dt
-                            + np.sum(0.5*(n[after][1:] + n[after][:-1])
-                                     * np.diff(t[after]))/dt),
+        # The bead count integrated over the record; before its first
+        # row (if it starts late) at that row's count, an upper bound
+        particleSteps=float((n[0]*t[0] + np.sum(0.5*(n[1:] + n[:-1])
+                                                * np.diff(t)))/dt),
         wall=wall, cpu=cpu, procs=procs)
 
 
