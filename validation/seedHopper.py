@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Gather the seed-hopper study (validation/Allrun seedHopper).
 
-Reads every run <outDir>/<config>_<k>/ (seedHopper.info, written when the
-run was set up; seedHopper.done, written after its own post-processing)
-and, for each configuration (mixed, layered, mixedHalf, layeredHalf, ...)
-over its finished replicates:
+Reads every finished run <outDir>/<config>_<k>/ (seedHopper.info, written
+when the run was set up; seedHopper.done, written after its own
+post-processing) through its record (below), and the records in
+recordsDir of runs not in outDir (runs of earlier sessions or other
+machines: the study is run in pieces), and, for each configuration
+(mixed, layered, mixedHalf, layeredHalf, ...) over its replicates:
   - gamma_f^N per gamma_bar bin (20 bins of 0.05; a sample is binned by
     the middle of its mass range, several in a bin (a run not discharged
     to the end) mass-weighted): a box plot over the replicates (one
@@ -28,13 +30,21 @@ The criteria of checkSegregation.py (its functions, on the mean curve):
 the reference's shapes and issue 14's acceptance. Runs set up but not
 finished are listed with their latest checkpoint.
 
+A run's record (<config>_<k>.json, written by --record) holds all of the
+above that the gathering needs from the run (its info, the gamma_f^N
+samples, the discharge curve, the settled bed's figures, the cost): a
+few tens of kB in place of the run's gigabytes, so that finished runs can
+be kept (validation/results/seedHopper) and gathered with later ones.
+
 Writes <outDir>/seedHopper_<config>.png, seedHopper_<config>.txt (the
 bins) and seedHopper_summary.txt (everything, printed too).
 
-usage: seedHopper.py outDir
+usage: seedHopper.py outDir [recordsDir]
+       seedHopper.py --record runDir recordFile
 exit status: 0 the criteria met, 1 a criterion failed, 2 no finished run
 """
 import glob
+import json
 import math
 import os
 import re
@@ -205,20 +215,51 @@ def binCurve(curve, m0):
         return np.where(mass > 0, fines/mass, np.nan)
 
 
-def gatherConfig(config, runs, lines):
-    """Post-process the finished replicates of one configuration."""
-    reps = []
-    for run in runs:
-        info = readInfo(run)
-        curve, m0 = readSegregation(run)
-        header, data = read_discharge(run)
-        bed = settledBed(run)
-        rep = dict(run=run, info=info, curve=curve, m0=m0, bed=bed,
-                   times=dischargeTimes(header, data, info["openTime"], m0, bed),
-                   cost=logCost(run))
-        rep["bins"] = binCurve(curve, m0) if curve is not None \
-            else np.full(NBINS, np.nan)
-        reps.append(rep)
+def runRecord(run):
+    """What the gathering needs from a finished run, as a dict."""
+    info = readInfo(run)
+    curve, m0 = readSegregation(run)
+    header, data = read_discharge(run)
+    bed = settledBed(run)
+    return dict(name=os.path.basename(os.path.abspath(run)), info=info,
+                curve=curve, m0=m0, bed=bed,
+                times=dischargeTimes(header, data, info["openTime"], m0, bed),
+                cost=logCost(run))
+
+
+def writeRecord(rec, f):
+    """The record as JSON (arrays as lists)."""
+    def plain(v):
+        if isinstance(v, dict):
+            return {k: plain(x) for k, x in v.items()}
+        if isinstance(v, (list, tuple, np.ndarray)):
+            return [plain(x) for x in v]
+        if isinstance(v, np.generic):
+            return v.item()
+        return v
+    tmp = f + ".tmp"
+    with open(tmp, "w") as out:
+        json.dump(plain(rec), out, indent=0)
+    os.replace(tmp, f)
+
+
+def readRecord(f):
+    """A record written by writeRecord, its lists as arrays again."""
+    rec = json.load(open(f))
+    if rec["curve"] is not None:
+        rec["curve"] = np.array(rec["curve"], dtype=float)
+    for key in ("radialEdges", "radial", "axialEdges", "axial"):
+        rec["bed"][key] = np.array(rec["bed"][key], dtype=float)
+    for key in ("t", "discharged"):
+        rec["times"][key] = np.array(rec["times"][key], dtype=float)
+    return rec
+
+
+def gatherConfig(config, reps, out, lines):
+    """Post-process the replicates (records) of one configuration."""
+    for rep in reps:
+        rep["bins"] = binCurve(rep["curve"], rep["m0"]) \
+            if rep["curve"] is not None else np.full(NBINS, np.nan)
     B = np.array([r["bins"] for r in reps])
     centres = (np.arange(NBINS) + 0.5)/NBINS
     count = np.sum(~np.isnan(B), axis=0)
@@ -235,7 +276,7 @@ def gatherConfig(config, runs, lines):
         lines.append(
             "  %s: %s size (%.0f g fines + %.0f g coarse), seeds %s, "
             "%d particles, DEM step 1/%d of the collision time"
-            % (os.path.basename(r["run"]), i["size"], 1e3*i["finesMass"],
+            % (r["name"], i["size"], 1e3*i["finesMass"],
                1e3*i["coarseMass"], i["seeds"], b["n"],
                i["collisionTimeRatio"]))
         lines.append(
@@ -253,8 +294,9 @@ def gatherConfig(config, runs, lines):
                              1e3*b["probeZ"], 1e3*b["topZ"]))
         lines.append(
             "    cost: %.3g particle-steps; solver wall %.0f s, CPU (rank 0) "
-            "%.0f s on %s processor(s)"
-            % (tm["particleSteps"], wall, cpu, "/".join(map(str, procs))))
+            "%.0f s on %s processor(s); commit %s"
+            % (tm["particleSteps"], wall, cpu, "/".join(map(str, procs)),
+               i.get("commit", "not recorded")))
     rates = np.array([r["times"]["rate"] for r in reps])
     bulk = np.array([r["bed"]["bulkDensity"] for r in reps])
     lines.append("  steady rate: mean %.4g g/s, sd %.2g g/s; bulk density mean "
@@ -274,7 +316,7 @@ def gatherConfig(config, runs, lines):
                                        np.nanmean(axial, axis=0)))
 
     # The table of the bins
-    table = os.path.join(os.path.dirname(runs[0]), "seedHopper_%s.txt" % config)
+    table = os.path.join(out, "seedHopper_%s.txt" % config)
     with open(table, "w") as f:
         f.write("# %s: gamma_f^N per gamma_bar bin over %d replicate(s) (%s)\n"
                 % (config, len(reps),
@@ -330,7 +372,7 @@ def gatherConfig(config, runs, lines):
     for r in reps:
         tm = r["times"]
         a.plot(tm["t"], 1e3*tm["discharged"],
-               label="%s: %.3g g/s" % (os.path.basename(r["run"]),
+               label="%s: %.3g g/s" % (r["name"],
                                        1e3*tm["rate"]))
     a.set_xlabel("time after the opening [s]")
     a.set_ylabel("mass discharged [g]")
@@ -358,39 +400,60 @@ def gatherConfig(config, runs, lines):
     for a in ax.flat:
         a.grid(alpha=0.3)
     fig.tight_layout()
-    png = os.path.join(os.path.dirname(runs[0]), "seedHopper_%s.png" % config)
+    png = os.path.join(out, "seedHopper_%s.png" % config)
     fig.savefig(png, dpi=110)
     plt.close(fig)
     lines.append("  plot: " + png)
     return ok
 
 
+def replicate(name):
+    """(config, k) of a run's name <config>_<k>, or None."""
+    config, _, k = name.rpartition("_")
+    return (config, int(k)) if config and k.isdigit() else None
+
+
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) == 4 and sys.argv[1] == "--record":
+        writeRecord(runRecord(sys.argv[2]), sys.argv[3])
+        print("seedHopper.py: record of %s in %s" % (sys.argv[2], sys.argv[3]))
+        return
+    if len(sys.argv) not in (2, 3):
         sys.exit(__doc__)
     # Means over empty rings or slabs (a bed that does not reach them)
     warnings.filterwarnings("ignore", category=RuntimeWarning)
     out = sys.argv[1]
+    records = sys.argv[2] if len(sys.argv) == 3 else None
     configs = {}
     lines = ["seedHopper.py: %s" % os.path.abspath(out)]
     for info in sorted(glob.glob(os.path.join(out, "*_*", "seedHopper.info"))):
         run = os.path.dirname(info)
-        config, _, k = os.path.basename(run).rpartition("_")
-        if not k.isdigit():
+        key = replicate(os.path.basename(run))
+        if key is None:
             continue
         if os.path.isfile(os.path.join(run, "seedHopper.done")):
-            configs.setdefault(config, []).append(run)
+            configs.setdefault(key[0], {})[key[1]] = runRecord(run)
         else:
             ckpts = glob.glob(os.path.join(run, "checkpoints", "demState_*.h5"))
             t = max([float(f.rsplit("_", 1)[1][:-3]) for f in ckpts],
                     default=0)
             lines.append("%s: not finished (latest checkpoint %g s of %g s)"
                          % (os.path.basename(run), t, readInfo(run)["endTime"]))
+    kept = []
+    for f in sorted(glob.glob(os.path.join(records, "*_*.json"))) \
+            if records else []:
+        key = replicate(os.path.basename(f)[:-len(".json")])
+        if key is not None and key[1] not in configs.get(key[0], {}):
+            configs.setdefault(key[0], {})[key[1]] = readRecord(f)
+            kept.append(os.path.basename(f)[:-len(".json")])
+    if kept:
+        lines.append("from the records in %s (runs not in %s): %s"
+                     % (os.path.abspath(records), os.path.abspath(out),
+                        " ".join(kept)))
     ok = True
     for config in sorted(configs):
-        runs = sorted(configs[config],
-                      key=lambda r: int(r.rpartition("_")[2]))
-        ok = gatherConfig(config, runs, lines) and ok
+        reps = [configs[config][k] for k in sorted(configs[config])]
+        ok = gatherConfig(config, reps, out, lines) and ok
     if not configs:
         lines.append("no finished run")
     summary = os.path.join(out, "seedHopper_summary.txt")
