@@ -4,8 +4,8 @@
 // linear law's overlap duration equals the analytic one (tolerances in
 // phaseSwept, what the laws guarantee, doc/demProperties.md), for both
 // laws, e on both sides of contactLaw::dampedRestitution, equal spheres,
-// size ratio 3, size ratio 5 with two phases, and a wall, at 20, 30 and
-// 50 steps per collision time of that contact (the law's collisionTime of
+// size ratio 3, size ratio 5 with two phases, and a wall, at 10, 20, 30
+// and 50 steps per collision time of that contact (the law's collisionTime of
 // the pair's effective mass and radius).
 #include "demTestTools.H"
 #include "hertzMindlin.H"
@@ -147,7 +147,7 @@ TEST_P(restitution, phaseSwept)
 {
     const impactCase c = GetParam();
     const bool linear = c.law == "linearSpringDashpot";
-    for (const double ratio : {20.0, 30.0, 50.0})
+    for (const double ratio : {10.0, 20.0, 30.0, 50.0})
     {
         // Worst relative errors of e over the phases and geometries
         // (measured, then the tolerance), ratio 20, 30, 50: linear 0.116,
@@ -157,11 +157,24 @@ TEST_P(restitution, phaseSwept)
         // 0.06 %). Linear law's overlap duration: 0.50, 0.16, 0.056 %
         // (0.6, 0.2, 0.075 %)
         const bool low = c.e < dem::contactLaw::dampedRestitution;
+        // Ratio 10 (measured, then the tolerance): linear e >= 0.5 0.30 %
+        // (0.4 %), duration 0.44 % (0.5 %); e < 0.5 5.2 % at e = 0.1
+        // (5.5 %), duration 4.3 % (4.5 %); Hertz e >= 0.5 0.75 % (0.8 %),
+        // e = 0.3 1.5 % (1.6 %), e < 0.3 29 % at e = 0.1 (30 %): a
+        // strongly damped contact lasts too few steps at 10
         const double eTol =
-            linear
+            ratio < 15
+          ? (
+                linear
+              ? (c.e < 0.5 ? 0.055 : 0.004)
+              : (low ? 0.3 : (c.e < 0.5 ? 0.016 : 0.008))
+            )
+          : linear
           ? (ratio < 25 ? 0.0015 : (ratio < 40 ? 0.001 : 0.0005))
           : (ratio < 25 ? (low ? 0.005 : 0.002) : (ratio < 40 ? 0.0015 : 0.0006));
-        const double tTol = ratio < 25 ? 0.006 : (ratio < 40 ? 0.002 : 0.00075);
+        const double tTol =
+            ratio < 15 ? (c.e < 0.5 ? 0.045 : 0.005)
+          : ratio < 25 ? 0.006 : (ratio < 40 ? 0.002 : 0.00075);
         for (int k = 0; k < 4; ++k)
         {
             const body& b = geometries[k];
