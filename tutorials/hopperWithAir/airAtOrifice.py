@@ -4,7 +4,9 @@
 Reads the gas fields of the coupled case (OpenFOAM reader of VTK) at the
 write times in [tMin, tMax] and reports, averaged over those times:
 - the gas volume flow (superficial, alpha U . S) in through the rim `top`
-  and out through `outlet`, against the solids' volume rate;
+  and through `outlet`, each split into what enters and what leaves;
+- the gas volume flow through the outlet tube's cross-section (at zTube,
+  the cells the plane cuts), split into what goes up and what goes down;
 - along the orifice column (cells within the orifice radius of the axis),
   the gas pressure less its hydrostatic part, alpha and the gas velocity;
 - the pressure gradient across the orifice and the hydrodynamic correction
@@ -12,7 +14,7 @@ write times in [tMin, tMax] and reports, averaged over those times:
   g + (1/rho_b) dP/dz at the orifice, rate x sqrt(1 + dP/dz/(rho_b g))).
 
 usage: airAtOrifice.py case [--tMin s] [--tMax s] [--rhoGas kg/m3]
-       [--rhoSolid kg/m3] [--zOrifice m] [--rOrifice m]
+       [--rhoSolid kg/m3] [--zOrifice m] [--rOrifice m] [--zTube m]
 Writes <case>/airAtOrifice.png and <case>/airAtOrifice_summary.txt.
 """
 import argparse
@@ -40,17 +42,15 @@ def block(mb, name):
     sys.exit("airAtOrifice.py: no block " + name)
 
 
-def patch_flow(ds):
-    """Superficial gas volume flow out through a patch [m^3/s]"""
-    geo = vtk.vtkGeometryFilter()
-    geo.SetInputData(ds)
-    geo.Update()
+def face_flows(poly, cd):
+    """Superficial gas volume flows (out, in) [m^3/s] through the faces of
+    poly along their normals; cd holds U and alpha per face"""
     size = vtk.vtkCellSizeFilter()
-    size.SetInputData(geo.GetOutput())
+    size.SetInputData(poly)
     size.ComputeAreaOn()
     size.Update()
     cn = vtk.vtkPolyDataNormals()
-    cn.SetInputData(geo.GetOutput())
+    cn.SetInputData(poly)
     cn.ComputeCellNormalsOn()
     cn.ComputePointNormalsOff()
     cn.SplittingOff()
@@ -59,10 +59,53 @@ def patch_flow(ds):
     cn.Update()
     area = vtk_to_numpy(size.GetOutput().GetCellData().GetArray("Area"))
     normal = vtk_to_numpy(cn.GetOutput().GetCellData().GetNormals())
-    cd = ds.GetCellData()
     U = vtk_to_numpy(cd.GetArray("U"))
     alpha = vtk_to_numpy(cd.GetArray("alpha"))
-    return np.sum(alpha*np.einsum("ij,ij->i", U, normal)*area)
+    q = alpha*np.einsum("ij,ij->i", U, normal)*area
+    return q[q > 0].sum(), -q[q < 0].sum()
+
+
+def patch_flows(ds):
+    """Superficial gas volume flows (out, in) through a patch [m^3/s]"""
+    geo = vtk.vtkGeometryFilter()
+    geo.SetInputData(ds)
+    geo.Update()
+    return face_flows(geo.GetOutput(), geo.GetOutput().GetCellData())
+
+
+def section_flows(mesh, z):
+    """Superficial gas volume flows (up, down) [m^3/s] through the plane at
+    height z: the cut polygons carry their cells' values"""
+    plane = vtk.vtkPlane()
+    plane.SetOrigin(0, 0, z)
+    plane.SetNormal(0, 0, 1)
+    cut = vtk.vtkCutter()
+    cut.SetInputData(mesh)
+    cut.SetCutFunction(plane)
+    cut.GenerateTrianglesOff()
+    cut.Update()
+    poly = cut.GetOutput()
+    if poly.GetNumberOfCells() == 0:
+        sys.exit("airAtOrifice.py: the plane z = %g cuts no cell" % z)
+    # Orient every polygon's normal along +z
+    n = vtk.vtkPolyDataNormals()
+    n.SetInputData(poly)
+    n.ComputeCellNormalsOn()
+    n.ComputePointNormalsOff()
+    n.SplittingOff()
+    n.ConsistencyOff()
+    n.AutoOrientNormalsOff()
+    n.Update()
+    nz = vtk_to_numpy(n.GetOutput().GetCellData().GetNormals())[:, 2]
+    U = vtk_to_numpy(poly.GetCellData().GetArray("U"))
+    alpha = vtk_to_numpy(poly.GetCellData().GetArray("alpha"))
+    size = vtk.vtkCellSizeFilter()
+    size.SetInputData(poly)
+    size.ComputeAreaOn()
+    size.Update()
+    area = vtk_to_numpy(size.GetOutput().GetCellData().GetArray("Area"))
+    q = alpha*U[:, 2]*area*np.abs(nz)
+    return q[q > 0].sum(), -q[q < 0].sum()
 
 
 def main():
@@ -75,6 +118,8 @@ def main():
     ap.add_argument("--rhoSolid", type=float, default=2500.0)
     ap.add_argument("--zOrifice", type=float, default=0.002)
     ap.add_argument("--rOrifice", type=float, default=0.0025)
+    ap.add_argument("--zTube", type=float, default=0.0015,
+                    help="height of the tube's cross-section [m]")
     ap.add_argument("--g", type=float, default=9.81)
     ap.add_argument("--zTop", type=float, default=0.102)
     a = ap.parse_args()
@@ -96,7 +141,10 @@ def main():
     if not times:
         sys.exit("airAtOrifice.py: no write time in [tMin, tMax]")
 
-    zBins = np.arange(0.0, 0.03 + 1e-9, 0.001)
+    r.UpdateTimeStep(times[0])
+    r.Update()
+    zLow = max(-0.01, block(r.GetOutput(), "internalMesh").GetBounds()[4])
+    zBins = np.arange(np.floor(1e3*zLow + 1e-6)*1e-3, 0.03 + 1e-9, 0.001)
     pSum = np.zeros(len(zBins) - 1)
     aSum = np.zeros_like(pSum)
     uSum = np.zeros_like(pSum)
@@ -122,12 +170,14 @@ def main():
             pSum[b] += pDyn[m].mean() if m.any() else np.nan
             aSum[b] += alpha[m].mean() if m.any() else np.nan
             uSum[b] += U[m, 2].mean() if m.any() else np.nan
-        flows.append((patch_flow(block(mb, "top")),
-                      patch_flow(block(mb, "outlet"))))
+        flows.append(patch_flows(block(mb, "top"))
+                     + patch_flows(block(mb, "outlet"))
+                     + section_flows(mesh, a.zTube))
     nT = len(times)
     zc = 0.5*(zBins[1:] + zBins[:-1])
     pM, aM, uM = pSum/nT, aSum/nT, uSum/nT
-    flows = np.array(flows)
+    # Columns: top out, top in, outlet out, outlet in, tube up, tube down
+    q = np.array(flows).mean(axis=0)
 
     # The gradient across the orifice: the column's bins within 1 mm of it
     below = (zc < a.zOrifice) & (zc > a.zOrifice - 0.001)
@@ -142,8 +192,11 @@ def main():
     lines = [
         "airAtOrifice: %d write times in [%.3f, %.3f] s" % (nT, times[0],
                                                            times[-1]),
-        "gas in through top    %.3e m^3/s (superficial, mean)" % -flows[:, 0].mean(),
-        "gas out through outlet %.3e m^3/s" % flows[:, 1].mean(),
+        "gas through top (the rim), superficial: in %.3e m^3/s, out %.3e "
+        "m^3/s" % (q[1], q[0]),
+        "gas through outlet: in %.3e m^3/s, out %.3e m^3/s" % (q[3], q[2]),
+        "gas through the tube (z = %.1f mm): up %.3e m^3/s, down %.3e m^3/s"
+        % (1e3*a.zTube, q[4], q[5]),
         "pressure minimum on the orifice column: %.3f Pa at z = %.1f mm"
         % (pM[iMin], 1e3*zc[iMin]),
         "dP/dz across the orifice (z = %.1f mm): %.1f Pa/m, alpha %.3f, "
