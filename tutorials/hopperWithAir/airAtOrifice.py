@@ -186,7 +186,8 @@ def main():
                                                   - zc[below].mean())
     alphaO = 0.5*(aM[above].mean() + aM[below].mean())
     rhoB = a.rhoSolid*(1 - alphaO)
-    corr = np.sqrt(max(0.0, 1 + dPdz/(rhoB*a.g)))
+    corr = (np.sqrt(max(0.0, 1 + dPdz/(rhoB*a.g))) if rhoB > 0
+            else float("nan"))
     iMin = np.nanargmin(pM)
 
     lines = [
