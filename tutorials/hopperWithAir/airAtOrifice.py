@@ -11,7 +11,10 @@ write times in [tMin, tMax] and reports, averaged over those times:
   the gas pressure less its hydrostatic part, alpha and the gas velocity;
 - the pressure gradient across the orifice and the hydrodynamic correction
   of the rate it implies (Nedderman 1992: effective gravity
-  g + (1/rho_b) dP/dz at the orifice, rate x sqrt(1 + dP/dz/(rho_b g))).
+  g + (1/rho_b) dP/dz at the orifice, rate x sqrt(1 + dP/dz/(rho_b g)));
+- if the cloud was written (VTK/demCloud.pvd), the beads' and the gas's
+  mean vertical velocity in the tube (z within 0.5 mm of zTube), their
+  slip (the velocity of Carleton's drag, who takes the gas at rest).
 
 usage: airAtOrifice.py case [--tMin s] [--tMax s] [--rhoGas kg/m3]
        [--rhoSolid kg/m3] [--zOrifice m] [--rOrifice m] [--zTube m]
@@ -21,6 +24,7 @@ import argparse
 import glob
 import os
 import sys
+import xml.etree.ElementTree as ET
 
 import numpy as np
 import matplotlib
@@ -108,6 +112,36 @@ def section_flows(mesh, z):
     return q[q > 0].sum(), -q[q < 0].sum()
 
 
+def bead_velocity(case, times, z, rTube):
+    """The beads' mean vertical velocity [m/s] within 0.5 mm of height z
+    and within rTube of the axis, over the cloud's writes at times; None if
+    the cloud was not written"""
+    pvd = os.path.join(case, "VTK", "demCloud.pvd")
+    if not os.path.isfile(pvd):
+        return None
+    files = {}
+    for ds in ET.parse(pvd).getroot().iter("DataSet"):
+        files[round(float(ds.get("timestep")), 6)] = ds.get("file")
+    uz = []
+    for t in times:
+        f = files.get(round(float(t), 6))
+        if f is None:
+            continue
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(os.path.join(case, "VTK", f))
+        r.Update()
+        out = r.GetOutput()
+        if out.GetNumberOfPoints() == 0:
+            continue
+        X = vtk_to_numpy(out.GetPoints().GetData())
+        U = vtk_to_numpy(out.GetPointData().GetArray("U"))
+        m = (np.abs(X[:, 2] - z) < 0.0005) & (np.hypot(X[:, 0], X[:, 1])
+                                               < rTube)
+        if m.any():
+            uz.append(U[m, 2].mean())
+    return np.mean(uz) if uz else None
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case")
@@ -189,6 +223,9 @@ def main():
     corr = (np.sqrt(max(0.0, 1 + dPdz/(rhoB*a.g))) if rhoB > 0
             else float("nan"))
     iMin = np.nanargmin(pM)
+    # The gas in the tube: the column's bin at zTube
+    kTube = np.argmin(np.abs(zc - a.zTube))
+    uBeads = bead_velocity(a.case, times, zc[kTube], a.rOrifice)
 
     lines = [
         "airAtOrifice: %d write times in [%.3f, %.3f] s" % (nT, times[0],
@@ -204,6 +241,11 @@ def main():
         "rho_b g %.0f Pa/m" % (1e3*a.zOrifice, dPdz, alphaO, rhoB*a.g),
         "hydrodynamic correction sqrt(1 + dP/dz/(rho_b g)) = %.4f" % corr,
     ]
+    if uBeads is not None:
+        lines.append("in the tube (z = %.1f mm): beads' U_z %.3f m/s, gas U_z "
+                     "%.3f m/s (alpha %.3f), slip %.3f m/s"
+                     % (1e3*zc[kTube], uBeads, uM[kTube], aM[kTube],
+                        uM[kTube] - uBeads))
     out = "\n".join(lines) + "\n"
     print(out, end="")
     open(os.path.join(a.case, "airAtOrifice_summary.txt"), "w").write(out)
