@@ -5,9 +5,10 @@ Reads postProcessing/discharge/<t>/discharge.dat of both cases (columns:
 time, discharged per phase, discharged total, in domain per phase), fits a
 straight line to each run's discharged mass where the flow is steady
 (t >= tMin after the opening, discharged mass below 80 % of the bed) over
-the time window both runs cover, and reports the rates and their ratio.
+the time window both runs cover (up to tMax if given), and reports the
+rates and their ratio.
 
-usage: compareDischarge.py airCase granularCase [--tMin s]
+usage: compareDischarge.py airCase granularCase [--tMin s] [--tMax s]
 Writes <airCase>/hopperWithAir.png and <airCase>/hopperWithAir_summary.txt;
 exit status 1 on unreadable input (not on a short run: it says so).
 """
@@ -51,11 +52,13 @@ def main():
     ap.add_argument("air")
     ap.add_argument("granular")
     ap.add_argument("--tMin", type=float, default=0.15)
+    ap.add_argument("--tMax", type=float, default=1e30,
+                    help="end of the fit (default: the shorter run's end)")
     args = ap.parse_args()
     ta, ma, na = read_discharge(args.air)
     tg, mg, ng = read_discharge(args.granular)
     bed = na[0] + ma[0]
-    t1 = min(ta[-1], tg[-1])
+    t1 = min(ta[-1], tg[-1], args.tMax)
     fa = fit(ta, ma, bed, args.tMin, t1)
     fg = fit(tg, mg, bed, args.tMin, t1)
 
