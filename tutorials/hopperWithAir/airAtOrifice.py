@@ -18,7 +18,8 @@ write times in [tMin, tMax] and reports, averaged over those times:
 
 usage: airAtOrifice.py case [--tMin s] [--tMax s] [--rhoGas kg/m3]
        [--rhoSolid kg/m3] [--zOrifice m] [--rOrifice m] [--zTube m]
-Writes <case>/airAtOrifice.png and <case>/airAtOrifice_summary.txt.
+Writes <case>/airAtOrifice.png, <case>/airAtOrifice_summary.txt and the
+column's profile <case>/airAtOrifice_column.txt.
 """
 import argparse
 import glob
@@ -250,6 +251,12 @@ def main():
     print(out, end="")
     open(os.path.join(a.case, "airAtOrifice_summary.txt"), "w").write(out)
 
+    np.savetxt(os.path.join(a.case, "airAtOrifice_column.txt"),
+               np.column_stack((1e3*zc, pM, aM, uM))[np.isfinite(pM)],
+               fmt="%.5g",
+               header="orifice column (r < %g m), mean of %d writes in "
+               "%.3f-%.3f s\nz [mm]  p - p_hydrostatic [Pa]  alpha  gas U_z "
+               "[m/s]" % (a.rOrifice, nT, times[0], times[-1]))
     fig, ax = plt.subplots(1, 3, figsize=(12, 4.2), sharey=True)
     zmm = 1e3*zc
     ok = np.isfinite(pM)
