@@ -38,6 +38,18 @@ def normal(t):
     return nx/m, ny/m, nz/m
 
 
+def writeStl(out, name, tris):
+    """Write the triangles as the ASCII STL solid name in file out."""
+    with open(out, "w") as f:
+        f.write("solid %s\n" % name)
+        for t in tris:
+            f.write(" facet normal %g %g %g\n  outer loop\n" % normal(t))
+            for v in t:
+                f.write("   vertex %.9g %.9g %.9g\n" % v)
+            f.write("  endloop\n endfacet\n")
+        f.write("endsolid %s\n" % name)
+
+
 def main(argv):
     if len(argv) < 7:
         sys.exit(__doc__)
@@ -52,14 +64,7 @@ def main(argv):
     tris = []
     for lo, up in zip(rings[:-1], rings[1:]):
         tris += band(lo, up)
-    with open(out, "w") as f:
-        f.write("solid hopper\n")
-        for t in tris:
-            f.write(" facet normal %g %g %g\n  outer loop\n" % normal(t))
-            for v in t:
-                f.write("   vertex %.9g %.9g %.9g\n" % v)
-            f.write("  endloop\n endfacet\n")
-        f.write("endsolid hopper\n")
+    writeStl(out, "hopper", tris)
     print("makeHopperStl.py: %d triangles, height %g m -> %s"
           % (len(tris), z3, out))
 

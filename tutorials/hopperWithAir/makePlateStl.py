@@ -13,7 +13,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                 "..", "common"))
-from makeHopperStl import ring, band, normal  # noqa: E402
+from makeHopperStl import ring, band, writeStl  # noqa: E402
 
 
 def main(argv):
@@ -25,14 +25,7 @@ def main(argv):
     if not (r1 > r0 > 0 and n >= 3):
         sys.exit("makePlateStl.py: need r1 > r0 > 0, nSegments >= 3")
     tris = band(ring(r0, z, n), ring(r1, z, n))
-    with open(out, "w") as f:
-        f.write("solid plate\n")
-        for t in tris:
-            f.write(" facet normal %g %g %g\n  outer loop\n" % normal(t))
-            for v in t:
-                f.write("   vertex %.9g %.9g %.9g\n" % v)
-            f.write("  endloop\n endfacet\n")
-        f.write("endsolid plate\n")
+    writeStl(out, "plate", tris)
     print("makePlateStl.py: %d triangles, z %g m, r %g-%g m -> %s"
           % (len(tris), z, r0, r1, out))
 
