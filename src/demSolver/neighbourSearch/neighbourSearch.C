@@ -13,18 +13,6 @@ Foam::dem::neighbourSearch::neighbourSearch(const scalar skin)
 {}
 
 
-std::uint64_t Foam::dem::neighbourSearch::key
-(
-    const level& lv, const label i, const label j, const label k
-)
-{
-    // Mixed radix over the level's cell counts: ordered by (i, j, k), so
-    // the cells (i, j, k0..k1) are one contiguous range of keys
-    return (std::uint64_t(i)*lv.n[1] + std::uint64_t(j))*lv.n[2]
-      + std::uint64_t(k);
-}
-
-
 void Foam::dem::neighbourSearch::setCells
 (
     level& lv, const boundBox& bb, const particleStore& p
@@ -76,6 +64,74 @@ void Foam::dem::neighbourSearch::setCells
 }
 
 
+void Foam::dem::neighbourSearch::sortIntoCells
+(
+    const std::vector<std::uint64_t>& keys,
+    const std::vector<label>& levelOf,
+    const std::vector<label>& nInLevel,
+    const label n
+)
+{
+    forAll(levels_, l)
+    {
+        level& lv = levels_[l];
+        const std::uint64_t nCells = lv.n[0]*lv.n[1]*lv.n[2];
+        if (nCells <= maxCellsPerParticle*std::uint64_t(n))
+        {
+            // Counting sort: each cell's entries in particle order
+            lv.first.assign(nCells + 1, 0);
+            lv.members.resize(nInLevel[l]);
+        }
+        else
+        {
+            lv.cells.reserve(nInLevel[l]);
+        }
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        level& lv = levels_[levelOf[i]];
+        if (lv.direct())
+        {
+            ++lv.first[keys[i] + 1];
+        }
+        else
+        {
+            lv.cells.push_back({keys[i], i});
+        }
+    }
+    for (level& lv : levels_)
+    {
+        if (lv.direct())
+        {
+            for (size_t c = 1; c < lv.first.size(); ++c)
+            {
+                lv.first[c] += lv.first[c - 1];
+            }
+        }
+        else
+        {
+            std::sort(lv.cells.begin(), lv.cells.end());
+        }
+    }
+    // Scatter through each cell's next free entry (first[c], then shifted
+    // back by one cell)
+    for (label i = 0; i < n; ++i)
+    {
+        level& lv = levels_[levelOf[i]];
+        if (lv.direct()) lv.members[lv.first[keys[i]]++] = i;
+    }
+    for (level& lv : levels_)
+    {
+        if (!lv.direct()) continue;
+        for (size_t c = lv.first.size() - 1; c > 0; --c)
+        {
+            lv.first[c] = lv.first[c - 1];
+        }
+        lv.first[0] = 0;
+    }
+}
+
+
 void Foam::dem::neighbourSearch::build(const particleStore& p)
 {
     const label n = p.size();
@@ -122,21 +178,17 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
         }
         ++nInLevel[l];
     }
-    forAll(levels_, l) levels_[l].cells.reserve(nInLevel[l]);
+    std::vector<std::uint64_t> keys(n);
     for (label i = 0; i < n; ++i)
     {
         level& lv = levels_[levelOf[i]];
         lv.rMax = max(lv.rMax, 0.5*d[i]);
         const vector rel = (x[i] - origin_)/lv.h;
-        lv.cells.push_back
-        ({
-            key(lv, label(rel.x()), label(rel.y()), label(rel.z())), i
-        });
+        keys[i] = key(lv, label(rel.x()), label(rel.y()), label(rel.z()));
     }
-    for (level& lv : levels_)
-    {
-        std::sort(lv.cells.begin(), lv.cells.end());
-    }
+    sortIntoCells(keys, levelOf, nInLevel, n);
+    buildBytes_ = capacityBytes(levelOf) + capacityBytes(keys);
+    std::vector<std::uint64_t>().swap(keys);
 
     const label nOwned = p.nOwned();
     for (label i = 0; i < n; ++i)
@@ -146,7 +198,7 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
         for (label l = li; l < label(levels_.size()); ++l)
         {
             const level& lv = levels_[l];
-            if (lv.cells.empty()) continue;
+            if (lv.empty()) continue;
             const scalar c = ri + lv.rMax + skin_;
             const vector lo = (x[i] - origin_ - vector::uniform(c))/lv.h;
             const vector hi = (x[i] - origin_ + vector::uniform(c))/lv.h;
@@ -158,11 +210,33 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
             const label i1 = min(label(hi.x()), label(lv.n[0]) - 1);
             const label j1 = min(label(hi.y()), label(lv.n[1]) - 1);
             const label k1 = min(label(hi.z()), label(lv.n[2]) - 1);
+            // Candidate j of cell range (i, j, k0..k1)
+            auto test = [&](const label j)
+            {
+                if (l == li && j <= i) return;
+                if (i >= nOwned && j >= nOwned) return;
+                ++nCandidates_;
+                const scalar cut = ri + 0.5*d[j] + skin_;
+                if (magSqr(x[j] - x[i]) < cut*cut)
+                {
+                    pairs_.push_back(i);
+                    pairs_.push_back(j);
+                }
+            };
             for (label ci = i0; ci <= i1; ++ci)
             for (label cj = j0; cj <= j1; ++cj)
             {
                 const std::uint64_t kLo = key(lv, ci, cj, k0);
                 const std::uint64_t kHi = key(lv, ci, cj, k1);
+                if (lv.direct())
+                {
+                    const label e1 = lv.first[kHi + 1];
+                    for (label e = lv.first[kLo]; e < e1; ++e)
+                    {
+                        test(lv.members[e]);
+                    }
+                    continue;
+                }
                 auto it = std::lower_bound
                 (
                     lv.cells.begin(), lv.cells.end(),
@@ -170,16 +244,7 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
                 );
                 for (; it != lv.cells.end() && it->first <= kHi; ++it)
                 {
-                    const label j = it->second;
-                    if (l == li && j <= i) continue;
-                    if (i >= nOwned && j >= nOwned) continue;
-                    ++nCandidates_;
-                    const scalar cut = ri + 0.5*d[j] + skin_;
-                    if (magSqr(x[j] - x[i]) < cut*cut)
-                    {
-                        pairs_.push_back(i);
-                        pairs_.push_back(j);
-                    }
+                    test(it->second);
                 }
             }
         }
@@ -187,11 +252,14 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
 
     // The cells are the build's alone; the pairs keep at most a quarter
     // spare (a vector's doubling leaves up to a half)
-    buildBytes_ = capacityBytes(levelOf);
     for (level& lv : levels_)
     {
-        buildBytes_ += capacityBytes(lv.cells);
+        buildBytes_ +=
+            capacityBytes(lv.cells) + capacityBytes(lv.members)
+          + capacityBytes(lv.first);
         std::vector<std::pair<std::uint64_t, label>>().swap(lv.cells);
+        std::vector<label>().swap(lv.members);
+        std::vector<label>().swap(lv.first);
     }
     const size_t nEntries = pairs_.size();
     if (pairs_.capacity() > nEntries + nEntries/4 + 64)

@@ -15,8 +15,12 @@ Description
     kept. The stencil is then at most 3 cells wide on every level, so the
     candidates per particle do not grow with the size ratio (Ogarko &
     Luding 2012). Cells are keyed by their integer coordinates and found
-    by binary search in the sorted keys: memory is O(N) whatever the
-    domain's extent. A key is the mixed-radix number (i n_y + j) n_z + k
+    directly (a level of at most maxCellsPerParticle cells per particle
+    of the build: a counting sort into the cells and each cell's first
+    entry, cells of every k of an (i, j) column contiguous) or, in a
+    sparser box, by binary search in the sorted keys: memory is O(N)
+    whatever the domain's extent. Both order a cell's particles by index,
+    so both give the same list in the same order. A key is the mixed-radix number (i n_y + j) n_z + k
     of the level's cell counts, 64 bits: the particles' bounding box may
     hold up to 2^63 cells of the finest level, and labelMax along an axis
     (for example 2e6 cells per axis, or 2e9 along a thin column). A box beyond that (a particle
@@ -51,14 +55,29 @@ class neighbourSearch
     //- Most cells along one axis: cell indices are labels
     static constexpr std::uint64_t maxCellsPerAxis = std::uint64_t(labelMax);
 
+    //- Most cells of a directly indexed level per particle of the build
+    //  (4 bytes a cell: up to 128 bytes per particle during a build, a
+    //  hopper's box holds about 9 finest cells per particle); a sparser
+    //  level is searched by binary search in its sorted keys
+    static constexpr std::uint64_t maxCellsPerParticle = 32;
+
     struct level
     {
         scalar h;
         scalar rMax;
         //- Cells along x, y, z over the bounding box
         std::uint64_t n[3];
-        //- Sorted (cell key, particle) pairs (during a build)
+        //- Sorted (cell key, particle) pairs (during a build; a sparse
+        //  level only)
         std::vector<std::pair<std::uint64_t, label>> cells;
+        //- A direct level (during a build): its particles by cell, and
+        //  the first entry of each cell (nCells + 1 entries)
+        std::vector<label> members;
+        std::vector<label> first;
+
+        bool direct() const { return !first.empty(); }
+
+        bool empty() const { return cells.empty() && members.empty(); }
     };
 
     scalar skin_;
@@ -72,10 +91,26 @@ class neighbourSearch
     label nBuilds_;
     label nCandidates_;
 
-    //- Key of cell (i, j, k) of a level
+    //- Key of cell (i, j, k) of a level: mixed radix over the level's
+    //  cell counts, ordered by (i, j, k), so the cells (i, j, k0..k1) are
+    //  one contiguous range of keys
     static std::uint64_t key
     (
         const level& lv, const label i, const label j, const label k
+    )
+    {
+        return (std::uint64_t(i)*lv.n[1] + std::uint64_t(j))*lv.n[2]
+          + std::uint64_t(k);
+    }
+
+    //- Sort the particles of each level into its cells (keys: the
+    //  particles' cells; levelOf: their levels)
+    void sortIntoCells
+    (
+        const std::vector<std::uint64_t>& keys,
+        const std::vector<label>& levelOf,
+        const std::vector<label>& nInLevel,
+        const label n
     );
 
     //- Cell counts of a level over the box; FatalError past the limits

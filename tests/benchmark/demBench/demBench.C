@@ -54,9 +54,11 @@ Usage
              [-write FILE]
 
     -insertOnly times the placement alone (CPU seconds per particle).
-    -packing FILE times the particles of any checkpoint (phase 'glass')
-    in the bed's walls (a box of footprint -box, 3 cm by default, or the
-    hopper): the same bed can be timed by other codes and by this one.
+    -packing FILE times the particles of any checkpoint (each of its
+    phases with the bench's material at its density) in the bed's walls
+    (a box of footprint -box, 3 cm by default, or the hopper): the same
+    bed can be timed by other codes and by this one. -skin S: the timed
+    run's Verlet skin, S times the number-mean diameter.
     -write FILE writes a checkpoint of the bed after the timed steps (to
     compare two builds' particles).
 
@@ -152,18 +154,27 @@ double cpuSeconds()
     return double(std::clock())/CLOCKS_PER_SEC;
 }
 
+//- The bench's phases: one, glass at 2500 kg/m^3
+const std::vector<std::pair<std::string, scalar>> benchPhases{{"glass", 2500}};
+
 std::string physics
 (
     const scalar skin,
     const std::string& walls,
-    const label collisionTimeRatio
+    const label collisionTimeRatio,
+    const std::vector<std::pair<std::string, scalar>>& phases = benchPhases
 )
 {
     OStringStream os;
     os  << "contactModel linearSpringDashpot;"
         << " collisionTimeRatio " << collisionTimeRatio << "; skin " << skin
-        << "; phases { glass { density 2500; kn 250; restitution 0.5;"
-        << " friction 0.5; } }"
+        << "; phases {";
+    for (const auto& ph : phases)
+    {
+        os  << ' ' << ph.first.c_str() << " { density " << ph.second
+            << "; kn 250; restitution 0.5; friction 0.5; }";
+    }
+    os  << " }"
         << " wallMaterials { steel { kn 250; restitution 0.5; friction 0.5; } }"
         << " walls { " << walls.c_str() << " }";
     return os.str();
@@ -449,6 +460,7 @@ int main(int argc, char* argv[])
     argList::addOption("cache", "dir", "folder of the settled beds (demBenchCache)");
     argList::addBoolOption("insertOnly", "time the placement of the bed only");
     argList::addOption("ratio", "R", "collisionTimeRatio of the timed run (20)");
+    argList::addOption("skin", "S", "Verlet skin of the timed run per number-mean diameter, (0, 10] (0.3)");
     argList::addOption("settleGravity", "G", "gravity factor while settling, [1, 100] (5 poly, 1 else)");
     argList::addOption("settleRamp", "T", "time over which G g is ramped to g, (0, 1] s (0.01)");
     argList::addOption("settleCpu", "S", "settling CPU seconds after which it stops once at g (0: none)");
@@ -610,12 +622,19 @@ int main(int argc, char* argv[])
 
     // Timed run, from the packing (particles, velocities; no histories);
     // the skin from the packing's number-mean diameter
+    // and its phases (a run's checkpoint: each of its phases with the
+    // bench's material at the phase's density)
     scalar dMeanPacked = 0;
+    std::vector<std::pair<std::string, scalar>> phases;
     {
         const demCheckpoint::data d(demCheckpoint::read(packing));
         for (label i = 0; i < d.size(); ++i)
         {
             dMeanPacked += d.particles.d()[i]/d.size();
+        }
+        for (size_t k = 0; k < d.phaseNames.size(); ++k)
+        {
+            phases.emplace_back(d.phaseNames[k], d.phaseDensity[k]);
         }
     }
     const double rss0 = rssBytes();
@@ -624,9 +643,15 @@ int main(int argc, char* argv[])
     const std::string walls =
         hopper ? hopperWalls(stl, bed == "hopper") : boxWalls(L);
     const label ratio = args.getOrDefault<label>("ratio", 20);
+    const scalar skinRatio = args.getOrDefault<scalar>("skin", 0.3);
+    if (skinRatio <= 0 || skinRatio > 10)
+    {
+        FatalErrorInFunction
+            << "-skin " << skinRatio << " is not in (0, 10]" << exit(FatalError);
+    }
     const dictionary dict
     (
-        IStringStream(physics(0.3*dMeanPacked, walls, ratio))()
+        IStringStream(physics(skinRatio*dMeanPacked, walls, ratio, phases))()
     );
     dem::demCloud cloud(dict, vector(0, 0, -9.81));
     const dictionary packDict(IStringStream("file \"" + packing + "\";")());
