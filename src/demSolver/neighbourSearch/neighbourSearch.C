@@ -13,6 +13,21 @@ Foam::dem::neighbourSearch::neighbourSearch(const scalar skin)
 {}
 
 
+long double Foam::dem::neighbourSearch::cellsOver
+(
+    const boundBox& bb, const scalar h
+) const
+{
+    const vector span = bb.span() + vector::uniform(2*(skin_ + SMALL));
+    long double nTotal = 1;
+    for (direction d = 0; d < 3; ++d)
+    {
+        nTotal *= std::floor((long double)(span[d])/h) + 1;
+    }
+    return nTotal;
+}
+
+
 void Foam::dem::neighbourSearch::setCells
 (
     level& lv, const boundBox& bb, const particleStore& p
@@ -51,8 +66,8 @@ void Foam::dem::neighbourSearch::setCells
             if (magSqr(p.x()[i] - med) > magSqr(p.x()[far] - med)) far = i;
         }
         FatalErrorInFunction
-            << "The linked cells of " << lv.h << " m (2 r_min + skin, "
-            << "doubled per level) hold at most 2^63 cells in all and "
+            << "The linked cells of " << lv.h << " m (the level's largest "
+            << "2 r + skin, or half of it) hold at most 2^63 cells in all and "
             << maxCellsPerAxis << " along an axis (64-bit keys, label "
             << "cell indices); the particles' bounding box " << bb
             << " would need " << double(nTotal) << " cells, "
@@ -76,11 +91,13 @@ void Foam::dem::neighbourSearch::sortIntoCells
     {
         level& lv = levels_[l];
         const std::uint64_t nCells = lv.n[0]*lv.n[1]*lv.n[2];
+        if (nInLevel[l] == 0) continue;
         if (nCells <= maxCellsPerParticle*std::uint64_t(n))
         {
             // Counting sort: each cell's entries in particle order
             lv.first.assign(nCells + 1, 0);
             lv.members.resize(nInLevel[l]);
+            lv.indexed = true;
         }
         else
         {
@@ -157,32 +174,45 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
     origin_ = bb.min() - vector::uniform(skin_ + SMALL);
     const scalar h0 = 2*rMin + skin_;
 
-    // Each particle's level, then the levels' cells at their exact sizes
+    // Each particle's level (the size class h0 2^l), the levels' largest
+    // radii
     std::vector<label> nInLevel;
+    std::vector<scalar> rMaxOf;
     for (label i = 0; i < n; ++i)
     {
         label l = 0;
         while (h0*std::ldexp(1.0, l) < d[i] + skin_) ++l;
         levelOf[i] = l;
-        if (l >= label(levels_.size()))
+        if (l >= label(nInLevel.size()))
         {
-            const label old = levels_.size();
-            levels_.resize(l + 1);
             nInLevel.resize(l + 1, 0);
-            for (label m = old; m <= l; ++m)
-            {
-                levels_[m].h = h0*std::ldexp(1.0, m);
-                levels_[m].rMax = 0;
-                setCells(levels_[m], bb, p);
-            }
+            rMaxOf.resize(l + 1, 0);
         }
         ++nInLevel[l];
+        rMaxOf[l] = max(rMaxOf[l], 0.5*d[i]);
+    }
+    // The cells of a level: half its largest cutoff 2 r_max + s where the
+    // direct index allows it (a query's box is then (2c + h)^3 instead of
+    // (3c)^3 at most, c = r_i + r_max + s), else all of it
+    levels_.resize(nInLevel.size());
+    forAll(levels_, l)
+    {
+        level& lv = levels_[l];
+        lv.rMax = rMaxOf[l];
+        lv.n[0] = lv.n[1] = lv.n[2] = 1;
+        if (nInLevel[l] == 0) continue;
+        const scalar cut = 2*lv.rMax + skin_;
+        lv.h = 0.5*cut;
+        if (cellsOver(bb, lv.h) > (long double)(maxCellsPerParticle*n))
+        {
+            lv.h = cut;
+        }
+        setCells(lv, bb, p);
     }
     std::vector<std::uint64_t> keys(n);
     for (label i = 0; i < n; ++i)
     {
-        level& lv = levels_[levelOf[i]];
-        lv.rMax = max(lv.rMax, 0.5*d[i]);
+        const level& lv = levels_[levelOf[i]];
         const vector rel = (x[i] - origin_)/lv.h;
         keys[i] = key(lv, label(rel.x()), label(rel.y()), label(rel.z()));
     }

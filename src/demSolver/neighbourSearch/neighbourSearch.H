@@ -6,25 +6,28 @@ Description
     Verlet pair list built with multi-level linked cells, for polydisperse
     systems of any size ratio.
 
-    Each particle goes to the level l whose cell size
-    \f$ h_l = h_0 2^l \f$, \f$ h_0 = 2 r_{min} + s \f$, is the smallest
-    with \f$ 2 r_i + s \le h_l \f$ (s the skin). A particle searches its
-    own level and every coarser one, in the cells within
-    \f$ r_i + r_{max,l} + s \f$ of its centre; across levels only the
-    smaller particle searches, within a level only the pair (i < j) is
-    kept. The stencil is then at most 3 cells wide on every level, so the
-    candidates per particle do not grow with the size ratio (Ogarko &
+    Each particle goes to the level l, the size class
+    \f$ H_l = H_0 2^l \f$, \f$ H_0 = 2 r_{min} + s \f$ (s the skin), the
+    smallest with \f$ 2 r_i + s \le H_l \f$. A level's cells are half its
+    largest cutoff \f$ 2 r_{max,l} + s \f$ (all of it where the cells
+    would exceed maxCellsPerParticle per particle of the build). A
+    particle searches its own level and every coarser one, in the cells
+    within \f$ r_i + r_{max,l} + s \f$ of its centre; across levels only
+    the smaller particle searches, within a level only the pair (i < j)
+    is kept. The stencil is then at most 5 cells wide on every level, so
+    the candidates per particle do not grow with the size ratio (Ogarko &
     Luding 2012). Cells are keyed by their integer coordinates and found
-    directly (a level of at most maxCellsPerParticle cells per particle
-    of the build: a counting sort into the cells and each cell's first
-    entry, cells of every k of an (i, j) column contiguous) or, in a
-    sparser box, by binary search in the sorted keys: memory is O(N)
-    whatever the domain's extent. Both order a cell's particles by index,
-    so both give the same list in the same order. A key is the mixed-radix number (i n_y + j) n_z + k
-    of the level's cell counts, 64 bits: the particles' bounding box may
-    hold up to 2^63 cells of the finest level, and labelMax along an axis
-    (for example 2e6 cells per axis, or 2e9 along a thin column). A box beyond that (a particle
-    escaped far from the domain) is a FatalError naming the particle.
+    directly (a level of at most maxCellsPerParticle cells per particle:
+    a counting sort into the cells and each cell's first entry, the cells
+    of every k of an (i, j) column contiguous) or, in a sparser box, by
+    binary search in the sorted keys: memory is O(N) whatever the
+    domain's extent. Both order a cell's particles by index, so both give
+    the same list in the same order. A key is the mixed-radix number
+    (i n_y + j) n_z + k of the level's cell counts, 64 bits: the
+    particles' bounding box may hold up to 2^63 cells of a level, and
+    labelMax along an axis (for example 2e6 cells per axis, or 2e9 along
+    a thin column). A box beyond that (a particle escaped far from the
+    domain) is a FatalError naming the particle.
 
     A pair (i, j) is listed once (Newton's third law is applied by the
     caller) when its gap is below the skin. The list stays valid until a
@@ -74,6 +77,8 @@ class neighbourSearch
         //  the first entry of each cell (nCells + 1 entries)
         std::vector<label> members;
         std::vector<label> first;
+        //- Indexed directly in the last build
+        bool indexed = false;
 
         bool direct() const { return !first.empty(); }
 
@@ -112,6 +117,9 @@ class neighbourSearch
         const std::vector<label>& nInLevel,
         const label n
     );
+
+    //- Cells of size h over the box (as setCells counts them)
+    long double cellsOver(const boundBox& bb, const scalar h) const;
 
     //- Cell counts of a level over the box; FatalError past the limits
     //  naming the particle farthest from the median position
@@ -176,6 +184,11 @@ public:
     label nPairs() const { return label(pairs_.size()/2); }
     const label* pairs() const { return pairs_.data(); }
     label nLevels() const { return label(levels_.size()); }
+    //- Cell size of level l in the last build [m]
+    scalar cellSize(const label l) const { return levels_[l].h; }
+    //- Whether level l's cells were indexed directly in the last build
+    //- (else searched in its sorted keys)
+    bool indexed(const label l) const { return levels_[l].indexed; }
     label nBuilds() const { return nBuilds_; }
     //- Candidates examined in the last build (distance tests)
     label nCandidates() const { return nCandidates_; }

@@ -758,6 +758,7 @@ int main(int argc, char* argv[])
         << " structureBytesPerParticle=" << structBytes
         << memLine.str().c_str()
         << " listedPairsPerParticle=" << pairsPer
+        << " candidatesPerParticle=" << scalar(cloud.search().nCandidates())/max(cloud.search().nParticles(), 1)
         << " contactsPerParticle=" << contactsPer
         << " wallContactsPerParticle=" << wallPer
         << " listBuilds=" << cloud.search().nBuilds() - builds0

@@ -1,6 +1,7 @@
 // The multi-level Verlet list equals the brute-force pair set for
 // polydisperse systems of size ratio 10, 50 and 100, lists each pair once,
-// keeps the candidate count linear in N, works past the old 21-bit cell
+// keeps the candidate count linear in N, with cells indexed directly or
+// searched in sorted keys, works past the old 21-bit cell
 // keys and stops with a message naming the limit beyond the 64-bit ones;
 // the cloud rebuilds it when a particle may have moved half the skin.
 #include "demTestTools.H"
@@ -124,6 +125,47 @@ TEST(neighbourSearch, sizeRatios10To100MatchBruteForce)
         );
         checkAgainstBruteForce(p, ns, skin, 1000);
         EXPECT_LT(ns.nCandidates(), 60*n);
+    }
+}
+
+
+TEST(neighbourSearch, cellsOfEveryKindMatchBruteForce)
+{
+    // One cluster of 1500 particles (0.5-1 mm) in a box: the levels'
+    // cells half the cutoff, indexed directly; the same particles spread
+    // over a box 3 times as wide (27 times the cells): the cutoff,
+    // indexed; the cluster with a copy 10 m away: sorted keys
+    std::mt19937_64 gen(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    const label n = 1500;
+    std::vector<vector> xs(n);
+    std::vector<double> ds(n);
+    for (label i = 0; i < n; ++i)
+    {
+        xs[i] = vector(u(gen), u(gen), u(gen))*10e-3;
+        ds[i] = 5e-4*(1 + u(gen));
+    }
+    const double skin = 1e-4;
+    for (const label kind : {0, 1, 2})
+    {
+        SCOPED_TRACE("kind " + std::to_string(kind));
+        dem::particleStore p;
+        for (label i = 0; i < n; ++i)
+        {
+            p.add(xs[i]*(kind == 1 ? 3 : 1), Zero, Zero, ds[i], 0, 2500);
+            if (kind == 2)
+            {
+                p.add(xs[i] + vector(10, 0, 0), Zero, Zero, ds[i], 0, 2500);
+            }
+        }
+        dem::neighbourSearch ns(skin);
+        ns.build(p);
+        ASSERT_EQ(ns.nLevels(), 2);
+        // Level 1 holds all but the smallest: its cutoff 2 r_max + s
+        const double cut = *std::max_element(ds.begin(), ds.end()) + skin;
+        EXPECT_NEAR(ns.cellSize(1), kind == 0 ? 0.5*cut : cut, 1e-15);
+        EXPECT_EQ(ns.indexed(1), kind != 2);
+        checkAgainstBruteForce(p, ns, skin, kind == 1 ? 20 : 1000);
     }
 }
 
