@@ -7,6 +7,7 @@
 #include "OSspecific.H"
 #include "triangleClosestPoint.H"
 #include "Random.H"
+#include <set>
 
 using namespace demTest;
 
@@ -208,6 +209,102 @@ TEST(triangulatedWall, searchGridWithinMaxBins)
         restingForce(square + "maxBins 4; } }", dir, 0.003, 0.001),
         ref, 1e-9*ref
     );
+    rmDir(dir);
+}
+
+
+// The search grid bins a triangle in the cells of its box that its plane
+// cuts: a slanted cone's facets (whose boxes hold the cone's interior) are
+// found exactly where a brute-force search over every triangle finds
+// them within range, at points near and far from the surface, on grids of
+// twice the range (the cloud's) and of the triangles' size
+TEST(triangulatedWall, searchGridFindsEveryTriangleInRange)
+{
+    const fileName dir = "demTest_cone";
+    mkDir(dir);
+    // A cone from r 1 cm at z = 0 to 5 cm at z = 4 cm, 24 sectors
+    std::vector<FixedList<point, 3>> tri;
+    const label nSec = 24;
+    for (label s = 0; s < nSec; ++s)
+    {
+        const scalar pi = constant::mathematical::pi;
+        const scalar a0 = 2*pi*s/nSec, a1 = 2*pi*(s + 1)/nSec;
+        const point p0(0.01*std::cos(a0), 0.01*std::sin(a0), 0);
+        const point p1(0.01*std::cos(a1), 0.01*std::sin(a1), 0);
+        const point q0(0.05*std::cos(a0), 0.05*std::sin(a0), 0.04);
+        const point q1(0.05*std::cos(a1), 0.05*std::sin(a1), 0.04);
+        tri.push_back({p0, p1, q1});
+        tri.push_back({p0, q1, q0});
+    }
+    {
+        OFstream os(dir/"cone.stl");
+        os.precision(17);
+        os  << "solid cone\n";
+        for (const FixedList<point, 3>& t : tri)
+        {
+            os  << "facet normal 0 0 1\n outer loop\n";
+            for (const point& v : t)
+            {
+                os  << "  vertex " << v.x() << ' ' << v.y() << ' ' << v.z()
+                    << '\n';
+            }
+            os  << " endloop\nendfacet\n";
+        }
+        os  << "endsolid cone\n";
+    }
+    auto cloud = makeCloud
+    (
+        materials("linearSpringDashpot", 0.5, 0.5)
+      + " walls { cone { type triSurface; file \"cone.stl\";"
+        " material steel; } }",
+        Zero,
+        dir
+    );
+    dem::wall& wl = cloud->walls()[0];
+    Random rnd(11);
+    for (const bool fine : {false, true})
+    {
+        SCOPED_TRACE(fine ? "cells of twice the range" : "cells of the triangles' size");
+        const scalar range = 2e-3;
+        if (fine) wl.setSearchRange(range);
+        label nFound = 0;
+        for (label s = 0; s < 4000; ++s)
+        {
+            const point q
+            (
+                0.11*rnd.sample01<scalar>() - 0.055,
+                0.11*rnd.sample01<scalar>() - 0.055,
+                0.05*rnd.sample01<scalar>() - 0.005
+            );
+            // Half the points near the surface
+            point c = q;
+            if (s % 2)
+            {
+                const scalar rq = std::hypot(q.x(), q.y()) + VSMALL;
+                const scalar z = min(max(q.z(), 0.0), 0.04);
+                const scalar rc = 0.01 + z;
+                c = point(q.x()*rc/rq, q.y()*rc/rq, z)
+                  + 1.5*range*(rnd.sample01<vector>() - vector::uniform(0.5));
+            }
+            std::set<label> ref;
+            forAll(tri, t)
+            {
+                label f;
+                const point pt = dem::triangleClosestPoint
+                (
+                    c, tri[t][0], tri[t][1], tri[t][2], f
+                );
+                if (magSqr(pt - c) < range*range) ref.insert(t);
+            }
+            DynamicList<label> prims;
+            wl.findCandidates(c, range, prims);
+            const std::set<label> got(prims.begin(), prims.end());
+            EXPECT_EQ(got.size(), size_t(prims.size())) << "listed twice";
+            EXPECT_EQ(got, ref) << "at " << c.x() << " " << c.y() << " " << c.z();
+            nFound += ref.size();
+        }
+        EXPECT_GT(nFound, 1000);
+    }
     rmDir(dir);
 }
 

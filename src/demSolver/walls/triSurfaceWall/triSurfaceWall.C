@@ -96,10 +96,26 @@ void Foam::dem::triSurfaceWall::buildGrid(const scalar binSize)
                 lo[d] = min(nCells_[d] - 1, label((tb.min()[d] - bb_.min()[d])/h_));
                 hi[d] = min(nCells_[d] - 1, label((tb.max()[d] - bb_.min()[d])/h_));
             }
+            // Only the cells of the box the triangle's plane cuts: a cell
+            // holding a point of the triangle has its centre within half
+            // its diagonal of the plane (with a margin far above the
+            // rounding)
+            const FixedList<scalar, 4>& pl = planes_[t];
+            const scalar reach =
+                0.5*std::sqrt(3.0)*h_ + 1e-9*(h_ + mag(pl[3]));
             for (label k = lo[2]; k <= hi[2]; ++k)
             for (label j = lo[1]; j <= hi[1]; ++j)
             for (label i = lo[0]; i <= hi[0]; ++i)
             {
+                const point c = bb_.min() + h_*vector(i + 0.5, j + 0.5, k + 0.5);
+                if
+                (
+                    mag(pl[0]*c.x() + pl[1]*c.y() + pl[2]*c.z() - pl[3])
+                  > reach
+                )
+                {
+                    continue;
+                }
                 const label ci = cellIndex(i, j, k);
                 if (pass == 0) ++count[ci + 1];
                 else cellTris_[count[ci]++] = label(t);

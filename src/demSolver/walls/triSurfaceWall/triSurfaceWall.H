@@ -25,7 +25,10 @@ Description
     radius plus skin), enlarged where needed to keep the grid within
     maxBins cells (memory: one label per cell over the surface's bounding
     box, whatever the particles), or of binSize when given (an error if
-    that needs more than maxBins cells).
+    that needs more than maxBins cells). A triangle goes to the cells of
+    its bounding box that its plane cuts (a cell's centre within half its
+    diagonal of the plane), not to all of them: a slanted cone facet's
+    box holds the hopper's interior.
 
 Usage
     \table
