@@ -213,6 +213,37 @@ TEST(triangulatedWall, searchGridWithinMaxBins)
 }
 
 
+namespace
+{
+
+//- An ASCII STL of n triangles, vertices to 17 digits
+void writeStl
+(
+    const fileName& file,
+    const std::string& name,
+    const FixedList<point, 3>* tri,
+    const size_t n
+)
+{
+    OFstream os(file);
+    os.precision(17);
+    os  << "solid " << name.c_str() << '\n';
+    for (size_t k = 0; k < n; ++k)
+    {
+        os  << "facet normal 0 0 1\n outer loop\n";
+        for (const point& v : tri[k])
+        {
+            os  << "  vertex " << v.x() << ' ' << v.y() << ' ' << v.z()
+                << '\n';
+        }
+        os  << " endloop\nendfacet\n";
+    }
+    os  << "endsolid " << name.c_str() << '\n';
+}
+
+} // End anonymous namespace
+
+
 // The search grid bins a triangle in the cells of its box that its plane
 // cuts: a slanted cone's facets (whose boxes hold the cone's interior) are
 // found exactly where a brute-force search over every triangle finds
@@ -236,22 +267,7 @@ TEST(triangulatedWall, searchGridFindsEveryTriangleInRange)
         tri.push_back({p0, p1, q1});
         tri.push_back({p0, q1, q0});
     }
-    {
-        OFstream os(dir/"cone.stl");
-        os.precision(17);
-        os  << "solid cone\n";
-        for (const FixedList<point, 3>& t : tri)
-        {
-            os  << "facet normal 0 0 1\n outer loop\n";
-            for (const point& v : t)
-            {
-                os  << "  vertex " << v.x() << ' ' << v.y() << ' ' << v.z()
-                    << '\n';
-            }
-            os  << " endloop\nendfacet\n";
-        }
-        os  << "endsolid cone\n";
-    }
+    writeStl(dir/"cone.stl", "cone", tri.data(), tri.size());
     auto cloud = makeCloud
     (
         materials("linearSpringDashpot", 0.5, 0.5)
@@ -325,22 +341,7 @@ TEST(triangulatedWall, planeTestKeepsTheContactsAtTheirBoundary)
     const point c(0.0234375, 0.046875, 0.0078125);
     const point e(0.0703125, 0.0546875, 0.0234375);
     const FixedList<point, 3> tri[2] = {{a, b, c}, {b, e, c}};
-    {
-        OFstream os(dir/"ridge.stl");
-        os.precision(17);
-        os  << "solid ridge\n";
-        for (const FixedList<point, 3>& t : tri)
-        {
-            os  << "facet normal 0 0 1\n outer loop\n";
-            for (const point& v : t)
-            {
-                os  << "  vertex " << v.x() << ' ' << v.y() << ' ' << v.z()
-                    << '\n';
-            }
-            os  << " endloop\nendfacet\n";
-        }
-        os  << "endsolid ridge\n";
-    }
+    writeStl(dir/"ridge.stl", "ridge", tri, 2);
     auto cloud = makeCloud
     (
         materials("linearSpringDashpot", 0.5, 0.5)
