@@ -18,13 +18,19 @@ long double Foam::dem::neighbourSearch::cellsOver
     const boundBox& bb, const scalar h
 ) const
 {
-    const vector span = bb.span() + vector::uniform(2*(skin_ + SMALL));
     long double nTotal = 1;
-    for (direction d = 0; d < 3; ++d)
-    {
-        nTotal *= std::floor((long double)(span[d])/h) + 1;
-    }
+    for (direction d = 0; d < 3; ++d) nTotal *= cellsAlong(bb, h, d);
     return nTotal;
+}
+
+
+long double Foam::dem::neighbourSearch::cellsAlong
+(
+    const boundBox& bb, const scalar h, const direction d
+) const
+{
+    const scalar span = bb.span()[d] + 2*(skin_ + SMALL);
+    return std::floor((long double)(span)/h) + 1;
 }
 
 
@@ -33,11 +39,10 @@ void Foam::dem::neighbourSearch::setCells
     level& lv, const boundBox& bb, const particleStore& p
 ) const
 {
-    const vector span = bb.span() + vector::uniform(2*(skin_ + SMALL));
     long double nTotal = 1, nAxis = 1;
     for (direction d = 0; d < 3; ++d)
     {
-        const long double nd = std::floor((long double)(span[d])/lv.h) + 1;
+        const long double nd = cellsAlong(bb, lv.h, d);
         nAxis = std::max(nAxis, nd);
         nTotal *= nd;
         lv.n[d] = nd < (long double)(maxCellsPerAxis)
@@ -107,7 +112,7 @@ void Foam::dem::neighbourSearch::sortIntoCells
     for (label i = 0; i < n; ++i)
     {
         level& lv = levels_[levelOf[i]];
-        if (lv.direct())
+        if (lv.indexed)
         {
             ++lv.first[keys[i] + 1];
         }
@@ -118,7 +123,7 @@ void Foam::dem::neighbourSearch::sortIntoCells
     }
     for (level& lv : levels_)
     {
-        if (lv.direct())
+        if (lv.indexed)
         {
             for (size_t c = 1; c < lv.first.size(); ++c)
             {
@@ -135,11 +140,11 @@ void Foam::dem::neighbourSearch::sortIntoCells
     for (label i = 0; i < n; ++i)
     {
         level& lv = levels_[levelOf[i]];
-        if (lv.direct()) lv.members[lv.first[keys[i]]++] = i;
+        if (lv.indexed) lv.members[lv.first[keys[i]]++] = i;
     }
     for (level& lv : levels_)
     {
-        if (!lv.direct()) continue;
+        if (!lv.indexed) continue;
         for (size_t c = lv.first.size() - 1; c > 0; --c)
         {
             lv.first[c] = lv.first[c - 1];
@@ -258,7 +263,7 @@ void Foam::dem::neighbourSearch::build(const particleStore& p)
             {
                 const std::uint64_t kLo = key(lv, ci, cj, k0);
                 const std::uint64_t kHi = key(lv, ci, cj, k1);
-                if (lv.direct())
+                if (lv.indexed)
                 {
                     const label e1 = lv.first[kHi + 1];
                     for (label e = lv.first[kLo]; e < e1; ++e)

@@ -77,10 +77,8 @@ class neighbourSearch
         //  the first entry of each cell (nCells + 1 entries)
         std::vector<label> members;
         std::vector<label> first;
-        //- Indexed directly in the last build
+        //- Indexed directly (members and first) in the last build
         bool indexed = false;
-
-        bool direct() const { return !first.empty(); }
 
         bool empty() const { return cells.empty() && members.empty(); }
     };
@@ -118,7 +116,11 @@ class neighbourSearch
         const label n
     );
 
-    //- Cells of size h over the box (as setCells counts them)
+    //- Cells of size h over the box along axis d, and in all
+    long double cellsAlong
+    (
+        const boundBox& bb, const scalar h, const direction d
+    ) const;
     long double cellsOver(const boundBox& bb, const scalar h) const;
 
     //- Cell counts of a level over the box; FatalError past the limits

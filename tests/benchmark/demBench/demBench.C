@@ -50,7 +50,7 @@ Usage
     demBench [-bed mono|poly10|poly20|poly50|hopper|discharge]
              [-basis number|volume] [-n N] [-steps S] [-settleSteps S]
              [-packing FILE] [-box L] [-surface STL] [-cache DIR] [-insertOnly]
-             [-ratio R] [-settleGravity G] [-settleRamp T] [-settleCpu S]
+             [-ratio R] [-skin S] [-settleGravity G] [-settleRamp T] [-settleCpu S]
              [-write FILE]
 
     -insertOnly times the placement alone (CPU seconds per particle).
