@@ -188,6 +188,9 @@ private:
     //- Pair histories: an entry per contact, an index per listed pair
     pairHistoryList pairHist_;
 
+    //- The listed pairs in contact in this step (pairForces' scratch)
+    std::vector<label> touching_;
+
     //- Wall candidates per particle (CSR): wall index and primitive
     std::vector<label> wallStart_;
     std::vector<std::pair<label, label>> wallCand_;

@@ -446,68 +446,58 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
     scalar maxRatio = maxOverlapRatio_;
     scalar elastic = elasticEnergy_;
 
-    // The pairs come in runs of one first particle (the list is built
-    // particle by particle): its state is loaded and its force and torque
-    // summed in registers once per run, in the same order as pair by pair
-    label i = -1;
-    vector xi(Zero), Ui(Zero), wi(Zero), fi(Zero), ti(Zero);
-    scalar ri = 0, di = 0, mi = 0;
-    const pairCoeffs* ci = coeffs;
-    contactGeometry g;
-    normalResult nr;
+    // The listed pairs in contact, without a branch on the distance: about
+    // half of the listed pairs are apart (the skin), and a branch on it
+    // would be mispredicted about every other pair. A contact that ended
+    // releases its entry (an inactive one, as a law may leave it, stays)
+    touching_.resize(nPairs);
+    label* const __restrict__ touching = touching_.data();
+    label nTouching = 0;
     for (label k = 0; k < nPairs; ++k)
     {
-        const label j = pr[2*k + 1];
-        if (pr[2*k] != i)
+        const label i = pr[2*k], j = pr[2*k + 1];
+        const bool in = magSqr(x[j] - x[i]) < sqr(0.5*d[i] + 0.5*d[j]);
+        touching[nTouching] = k;
+        nTouching += in;
+        // An entry of a pair apart (e | -1 < 0 for a pair in contact): one
+        // test of one value, rarely true
+        const label e = slot[k];
+        if (__builtin_expect((e | -label(in)) >= 0, 0) && hist[e].h.active())
         {
-            if (i >= 0)
-            {
-                f[i] = fi;
-                t[i] = ti;
-            }
-            i = pr[2*k];
-            xi = x[i];
-            Ui = U[i];
-            wi = w[i];
-            di = d[i];
-            ri = 0.5*di;
-            mi = m[i];
-            ci = coeffs + ph[i]*nMat;
-            fi = f[i];
-            ti = t[i];
+            pairHist_.freeEntry(e);
+            slot[k] = -1;
         }
-        const vector dx = x[j] - xi;
-        const scalar rj = 0.5*d[j];
-        const scalar dist2 = magSqr(dx);
+    }
+
+    // The contacts, summed into the particles' forces and torques in list
+    // order (the order of the pairs of each particle does not change)
+    contactGeometry g;
+    normalResult nr;
+    for (label c = 0; c < nTouching; ++c)
+    {
+        const label k = touching[c];
+        const label i = pr[2*k], j = pr[2*k + 1];
         label e = slot[k];
-        if (dist2 >= sqr(ri + rj))
-        {
-            // A contact that ended releases its entry (an inactive one, as
-            // a law may leave it, stays: as a history per pair did)
-            if (__builtin_expect(e >= 0, 0) && hist[e].h.active())
-            {
-                pairHist_.freeEntry(e);
-                slot[k] = -1;
-            }
-            continue;
-        }
         if (__builtin_expect(e < 0, 0))
         {
             e = pairHist_.newEntry(id[i], id[j]);
             slot[k] = e;
             hist = pairHist_.entries();
         }
-        const scalar dist = std::sqrt(dist2);
+        const vector dx = x[j] - x[i];
+        const scalar ri = 0.5*d[i], rj = 0.5*d[j];
+        const scalar dist = std::sqrt(magSqr(dx));
         g.setPair
         (
-            xi, Ui, wi, ri, mi, x[j], U[j], w[j], rj, m[j], dx/dist, dist
+            x[i], U[i], w[i], ri, m[i], x[j], U[j], w[j], rj, m[j],
+            dx*(1/dist), dist
         );
-        const pairCoeffs& c = ci[ph[j]];
+        const pairCoeffs& cij = coeffs[ph[i]*nMat + ph[j]];
         contactHistory& h = hist[e].h;
-        lawCall<Law>::evaluate(law, g, c, h, dt, nr);
+        lawCall<Law>::evaluate(law, g, cij, h, dt, nr);
         const vector ft = tangentialSpring::force
         (
-            h.xi, g, nr.fnLimit, nr.kt, nr.etaT, c.mu, dt
+            h.xi, g, nr.fnLimit, nr.kt, nr.etaT, cij.mu, dt
         );
         const vector F = ft - nr.fn*g.n;
         const vector nxft = g.n ^ ft;
@@ -515,30 +505,25 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
         vector tJ = g.armJ*nxft;
         if (rolling)
         {
-            const vector tr = rolling_->torque(g, nr.fnLimit, c);
+            const vector tr = rolling_->torque(g, nr.fnLimit, cij);
             tI += tr;
             tJ -= tr;
         }
-        fi += F;
+        f[i] += F;
         f[j] -= F;
-        ti += tI;
+        t[i] += tI;
         t[j] += tJ;
         // The division only where the ratio may be a new maximum (the
         // margin covers the product's rounding): the same maximum
-        const scalar dMin = min(di, d[j]);
+        const scalar dMin = min(d[i], d[j]);
         if (g.delta > maxRatio*dMin*(1 - 1e-12))
         {
             maxRatio = max(maxRatio, g.delta/dMin);
         }
         if (energy)
         {
-            elastic += lawCall<Law>::elasticEnergy(law, g.delta, g.rEff, c);
+            elastic += lawCall<Law>::elasticEnergy(law, g.delta, g.rEff, cij);
         }
-    }
-    if (i >= 0)
-    {
-        f[i] = fi;
-        t[i] = ti;
     }
     maxOverlapRatio_ = maxRatio;
     elasticEnergy_ = elastic;
@@ -677,6 +662,7 @@ Foam::dem::memoryList Foam::dem::demCloud::memoryUsage() const
     particles_.memoryUsage(m);
     search_.memoryUsage(m);
     m.push_back({"pairs.slots", pairHist_.slotBytes()});
+    m.push_back({"pairs.touching", capacityBytes(touching_)});
     m.push_back
     (
         {"pairs.histories", pairHist_.entryBytes() + pairHist_.freeBytes()}

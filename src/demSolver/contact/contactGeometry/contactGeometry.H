@@ -51,8 +51,7 @@ struct contactGeometry
         delta = ri + rj - dist;
         armI = ri - 0.5*delta;
         armJ = rj - 0.5*delta;
-        const vector vRel =
-            (Ui + (wi ^ (armI*n))) - (Uj + (wj ^ (-armJ*n)));
+        const vector vRel = (Ui - Uj) + ((armI*wi + armJ*wj) ^ n);
         vn = vRel & n;
         vt = vRel - vn*n;
         omegaRel = wi - wj;
@@ -71,7 +70,7 @@ struct contactGeometry
         delta = ri - dist;
         armI = ri - 0.5*delta;
         armJ = 0;
-        const vector vRel = (Ui + (wi ^ (armI*n))) - Uw;
+        const vector vRel = (Ui - Uw) + ((armI*wi) ^ n);
         vn = vRel & n;
         vt = vRel - vn*n;
         omegaRel = wi;

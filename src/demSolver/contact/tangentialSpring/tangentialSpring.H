@@ -14,6 +14,11 @@ Description
         \xi_p = \xi - (\xi\cdot n) n, \quad
         F_t = -k_t \xi - \eta_t v_t
     \f]
+    The rescale \f$ |\xi|/|\xi_p| = (1 - q)^{-1/2} \f$,
+    \f$ q = (\xi\cdot n)^2/|\xi|^2 \f$, is its series
+    \f$ 1 + q/2 + 3q^2/8 \f$ where q < qSeries = 1e-6 (a turn of the normal
+    below a milliradian in the step; the first term left out, 5q^3/16, is
+    below the rounding): no division or root waits for n.
     F_n is the law's normal force of the step (fnLimit: never attractive,
     the force that gives the normal impulse; see contactLaw), so a sliding
     contact transmits exactly mu times its normal impulse.
@@ -38,6 +43,9 @@ namespace dem
 
 struct tangentialSpring
 {
+    //- Below this q the rotation's rescale is its series to q^2
+    static constexpr scalar qSeries = 1e-6;
+
     //- Tangential force on i [N]; updates the history xi
     static inline vector force
     (
@@ -53,9 +61,18 @@ struct tangentialSpring
         const scalar xiMag2 = magSqr(xi);
         if (xiMag2 > 0)
         {
-            const vector xp = xi - (xi & g.n)*g.n;
-            const scalar xpMag2 = magSqr(xp);
-            xi = (xpMag2 > VSMALL) ? xp*std::sqrt(xiMag2/xpMag2) : Zero;
+            const scalar xn = xi & g.n;
+            const scalar q = xn*xn*(1/xiMag2);
+            const vector xp = xi - xn*g.n;
+            if (q < qSeries)
+            {
+                xi = xp*(1 + q*(0.5 + 0.375*q));
+            }
+            else
+            {
+                const scalar xpMag2 = magSqr(xp);
+                xi = (xpMag2 > VSMALL) ? xp*std::sqrt(xiMag2/xpMag2) : Zero;
+            }
         }
         xi += g.vt*dt;
         vector ft = -kt*xi - etaT*g.vt;

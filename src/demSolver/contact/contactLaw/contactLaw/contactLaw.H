@@ -197,7 +197,7 @@ protected:
     //- overlap and predicted speed v [m/s], the elastic stiffness ke
     //- [N/m], the damping eta [kg/s] and the lag coefficient of the
     //- predicted speed: fu - lag eta v ke dt^2/m* (fu when undamped; see
-    //- the class description)
+    //- the class description), the division apart from v's chain
     static inline scalar ordinaryForce
     (
         const scalar fu,
@@ -209,7 +209,7 @@ protected:
         const scalar lag
     )
     {
-        return fu - lag*dt*dt*(ke*eta*v)/m;
+        return fu - (lag*dt*dt*ke*eta/m)*v;
     }
 
     //- Force of an ordinary step of a strongly damped pair
