@@ -489,8 +489,7 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
         const scalar dist = std::sqrt(magSqr(dx));
         g.setPair
         (
-            x[i], U[i], w[i], ri, m[i], x[j], U[j], w[j], rj, m[j],
-            dx*(1/dist), dist
+            U[i], w[i], ri, m[i], U[j], w[j], rj, m[j], dx*(1/dist), dist
         );
         const pairCoeffs& cij = coeffs[ph[i]*nMat + ph[j]];
         contactHistory& h = hist[e].h;

@@ -37,13 +37,12 @@ struct contactGeometry
     scalar rEff;
     scalar mEff;
 
-    //- Particle i with particle j
+    //- Particle i with particle j, nij the unit normal from i to j and
+    //- dist the centres' distance
     inline void setPair
     (
-        const vector& xi, const vector& Ui, const vector& wi, scalar ri,
-        scalar mi,
-        const vector& xj, const vector& Uj, const vector& wj, scalar rj,
-        scalar mj,
+        const vector& Ui, const vector& wi, scalar ri, scalar mi,
+        const vector& Uj, const vector& wj, scalar rj, scalar mj,
         const vector& nij, scalar dist
     )
     {
