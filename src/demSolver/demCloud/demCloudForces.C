@@ -10,6 +10,11 @@
 
 namespace
 {
+//- Listed pairs per block of the pair loop: a block's particles (about
+//- 100 first particles and their neighbours, some 60 kB) stay in the
+//- cache between its two passes
+constexpr Foam::label pairBlock = 512;
+
 //- A law's evaluate and elasticEnergy called for its exact type (inlined,
 //- no virtual call); for the base class contactLaw, the virtual functions
 template<class Law>
@@ -446,82 +451,98 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
     scalar maxRatio = maxOverlapRatio_;
     scalar elastic = elasticEnergy_;
 
-    // The listed pairs in contact, without a branch on the distance: about
-    // half of the listed pairs are apart (the skin), and a branch on it
-    // would be mispredicted about every other pair. A contact that ended
-    // releases its entry (an inactive one, as a law may leave it, stays)
-    touching_.resize(nPairs);
+    // In blocks of listed pairs, so that the second pass finds the
+    // particles the first one loaded still in the cache
+    touching_.resize(min(nPairs, pairBlock));
     label* const __restrict__ touching = touching_.data();
-    label nTouching = 0;
-    for (label k = 0; k < nPairs; ++k)
-    {
-        const label i = pr[2*k], j = pr[2*k + 1];
-        const bool in = magSqr(x[j] - x[i]) < sqr(0.5*d[i] + 0.5*d[j]);
-        touching[nTouching] = k;
-        nTouching += in;
-        // An entry of a pair apart (e | -1 < 0 for a pair in contact): one
-        // test of one value, rarely true
-        const label e = slot[k];
-        if (__builtin_expect((e | -label(in)) >= 0, 0) && hist[e].h.active())
-        {
-            pairHist_.freeEntry(e);
-            slot[k] = -1;
-        }
-    }
-
-    // The contacts, summed into the particles' forces and torques in list
-    // order (the order of the pairs of each particle does not change)
     contactGeometry g;
     normalResult nr;
-    for (label c = 0; c < nTouching; ++c)
+    for (label k0 = 0; k0 < nPairs; k0 += pairBlock)
     {
-        const label k = touching[c];
-        const label i = pr[2*k], j = pr[2*k + 1];
-        label e = slot[k];
-        if (__builtin_expect(e < 0, 0))
+        const label k1 = min(nPairs, k0 + pairBlock);
+
+        // The listed pairs in contact, without a branch on the distance:
+        // about half of the listed pairs are apart (the skin), and a branch
+        // on it would be mispredicted about every other pair. A contact
+        // that ended releases its entry (an inactive one, as a law may
+        // leave it, stays)
+        label nTouching = 0;
+        for (label k = k0; k < k1; ++k)
         {
-            e = pairHist_.newEntry(id[i], id[j]);
-            slot[k] = e;
-            hist = pairHist_.entries();
+            const label i = pr[2*k], j = pr[2*k + 1];
+            const bool in =
+                magSqr(x[j] - x[i]) < sqr(0.5*d[i] + 0.5*d[j]);
+            touching[nTouching] = k;
+            nTouching += in;
+            // An entry of a pair apart (e | -1 < 0 for a pair in
+            // contact): one test of one value, rarely true
+            const label e = slot[k];
+            if
+            (
+                __builtin_expect((e | -label(in)) >= 0, 0)
+             && hist[e].h.active()
+            )
+            {
+                pairHist_.freeEntry(e);
+                slot[k] = -1;
+            }
         }
-        const vector dx = x[j] - x[i];
-        const scalar ri = 0.5*d[i], rj = 0.5*d[j];
-        const scalar dist = std::sqrt(magSqr(dx));
-        g.setPair
-        (
-            U[i], w[i], ri, m[i], U[j], w[j], rj, m[j], dx*(1/dist), dist
-        );
-        const pairCoeffs& cij = coeffs[ph[i]*nMat + ph[j]];
-        contactHistory& h = hist[e].h;
-        lawCall<Law>::evaluate(law, g, cij, h, dt, nr);
-        const vector ft = tangentialSpring::force
-        (
-            h.xi, g, nr.fnLimit, nr.kt, nr.etaT, cij.mu, dt
-        );
-        const vector F = ft - nr.fn*g.n;
-        const vector nxft = g.n ^ ft;
-        vector tI = g.armI*nxft;
-        vector tJ = g.armJ*nxft;
-        if (rolling)
+
+        // The contacts, summed into the particles' forces and torques in
+        // list order (the order of the pairs of each particle does not
+        // change)
+        for (label c = 0; c < nTouching; ++c)
         {
-            const vector tr = rolling_->torque(g, nr.fnLimit, cij);
-            tI += tr;
-            tJ -= tr;
-        }
-        f[i] += F;
-        f[j] -= F;
-        t[i] += tI;
-        t[j] += tJ;
-        // The division only where the ratio may be a new maximum (the
-        // margin covers the product's rounding): the same maximum
-        const scalar dMin = min(d[i], d[j]);
-        if (g.delta > maxRatio*dMin*(1 - 1e-12))
-        {
-            maxRatio = max(maxRatio, g.delta/dMin);
-        }
-        if (energy)
-        {
-            elastic += lawCall<Law>::elasticEnergy(law, g.delta, g.rEff, cij);
+            const label k = touching[c];
+            const label i = pr[2*k], j = pr[2*k + 1];
+            label e = slot[k];
+            if (__builtin_expect(e < 0, 0))
+            {
+                e = pairHist_.newEntry(id[i], id[j]);
+                slot[k] = e;
+                hist = pairHist_.entries();
+            }
+            const vector dx = x[j] - x[i];
+            const scalar ri = 0.5*d[i], rj = 0.5*d[j];
+            const scalar dist = std::sqrt(magSqr(dx));
+            g.setPair
+            (
+                U[i], w[i], ri, m[i], U[j], w[j], rj, m[j],
+                dx*(1/dist), dist
+            );
+            const pairCoeffs& cij = coeffs[ph[i]*nMat + ph[j]];
+            contactHistory& h = hist[e].h;
+            lawCall<Law>::evaluate(law, g, cij, h, dt, nr);
+            const vector ft = tangentialSpring::force
+            (
+                h.xi, g, nr.fnLimit, nr.kt, nr.etaT, cij.mu, dt
+            );
+            const vector F = ft - nr.fn*g.n;
+            const vector nxft = g.n ^ ft;
+            vector tI = g.armI*nxft;
+            vector tJ = g.armJ*nxft;
+            if (rolling)
+            {
+                const vector tr = rolling_->torque(g, nr.fnLimit, cij);
+                tI += tr;
+                tJ -= tr;
+            }
+            f[i] += F;
+            f[j] -= F;
+            t[i] += tI;
+            t[j] += tJ;
+            // The division only where the ratio may be a new maximum (the
+            // margin covers the product's rounding): the same maximum
+            const scalar dMin = min(d[i], d[j]);
+            if (g.delta > maxRatio*dMin*(1 - 1e-12))
+            {
+                maxRatio = max(maxRatio, g.delta/dMin);
+            }
+            if (energy)
+            {
+                elastic +=
+                    lawCall<Law>::elasticEnergy(law, g.delta, g.rEff, cij);
+            }
         }
     }
     maxOverlapRatio_ = maxRatio;
