@@ -472,6 +472,11 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
             const label i = pr[2*k], j = pr[2*k + 1];
             const bool in =
                 magSqr(x[j] - x[i]) < sqr(0.5*d[i] + 0.5*d[j]);
+            // The second particle's data of the contacts' pass on its way
+            __builtin_prefetch(U + j);
+            __builtin_prefetch(w + j);
+            __builtin_prefetch(f + j, 1);
+            __builtin_prefetch(t + j, 1);
             touching[nTouching] = k;
             nTouching += in;
             // An entry of a pair apart (e | -1 < 0 for a pair in
