@@ -15,6 +15,11 @@ namespace
 //- cache between its two passes
 constexpr Foam::label pairBlock = 512;
 
+//- Listed pairs ahead whose second particle's position and diameter the
+//- distance pass prefetches (about the latency of a memory load over the
+//- pass's cost per pair)
+constexpr Foam::label pairAhead = 16;
+
 //- A law's evaluate and elasticEnergy called for its exact type (inlined,
 //- no virtual call); for the base class contactLaw, the virtual functions
 template<class Law>
@@ -470,6 +475,10 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
         for (label k = k0; k < k1; ++k)
         {
             const label i = pr[2*k], j = pr[2*k + 1];
+            // The second particle of a pair some pairs ahead
+            const label jAhead = pr[2*min(k + pairAhead, nPairs - 1) + 1];
+            __builtin_prefetch(x + jAhead);
+            __builtin_prefetch(d + jAhead);
             const bool in =
                 magSqr(x[j] - x[i]) < sqr(0.5*d[i] + 0.5*d[j]);
             // The second particle's data of the contacts' pass on its way
