@@ -188,7 +188,7 @@ private:
     //- Pair histories: an entry per contact, an index per listed pair
     pairHistoryList pairHist_;
 
-    //- The listed pairs in contact in this step (pairForces' scratch)
+    //- The listed pairs in contact of a block of the pair loop (scratch)
     std::vector<label> touching_;
 
     //- Wall candidates per particle (CSR): wall index and primitive
