@@ -20,6 +20,11 @@ constexpr Foam::label pairBlock = 512;
 //- pass's cost per pair)
 constexpr Foam::label pairAhead = 16;
 
+//- Particles from which the pair loop prefetches: a smaller bed (a few MB)
+//- stays in the cache, and there the prefetches cost about 4 % (poly50,
+//- 5000 beads: 8 of 8 interleaved pairs lost)
+constexpr Foam::label prefetchFrom = 10000;
+
 //- A law's evaluate and elasticEnergy called for its exact type (inlined,
 //- no virtual call); for the base class contactLaw, the virtual functions
 template<class Law>
@@ -459,6 +464,7 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
     // In blocks of listed pairs, so that the second pass finds the
     // particles the first one loaded still in the cache
     touching_.resize(min(nPairs, pairBlock));
+    const bool prefetch = p.size() >= prefetchFrom;
     label* const __restrict__ touching = touching_.data();
     contactGeometry g;
     normalResult nr;
@@ -475,17 +481,20 @@ void Foam::dem::demCloud::pairForcesT(const Law& law)
         for (label k = k0; k < k1; ++k)
         {
             const label i = pr[2*k], j = pr[2*k + 1];
-            // The second particle of a pair some pairs ahead
-            const label jAhead = pr[2*min(k + pairAhead, nPairs - 1) + 1];
-            __builtin_prefetch(x + jAhead);
-            __builtin_prefetch(d + jAhead);
+            if (prefetch)
+            {
+                // The second particle of a pair some pairs ahead, and this
+                // one's data of the contacts' pass
+                const label jA = pr[2*min(k + pairAhead, nPairs - 1) + 1];
+                __builtin_prefetch(x + jA);
+                __builtin_prefetch(d + jA);
+                __builtin_prefetch(U + j);
+                __builtin_prefetch(w + j);
+                __builtin_prefetch(f + j, 1);
+                __builtin_prefetch(t + j, 1);
+            }
             const bool in =
                 magSqr(x[j] - x[i]) < sqr(0.5*d[i] + 0.5*d[j]);
-            // The second particle's data of the contacts' pass on its way
-            __builtin_prefetch(U + j);
-            __builtin_prefetch(w + j);
-            __builtin_prefetch(f + j, 1);
-            __builtin_prefetch(t + j, 1);
             touching[nTouching] = k;
             nTouching += in;
             // An entry of a pair apart (e | -1 < 0 for a pair in
